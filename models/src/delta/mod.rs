@@ -1,0 +1,1 @@
+//! Delta robot: geometry, kinematics, dynamics (physics.md §2, §3).

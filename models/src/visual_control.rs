@@ -1,0 +1,1 @@
+//! physics.md: to be written.
