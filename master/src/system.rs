@@ -1,0 +1,97 @@
+//! A resolved system: what the loader hands to the scheduler and the runner.
+//!
+//! Plain data, built from an .ssd/.ssp (or a single .fmu) and the model descriptions of its
+//! FMUs, already validated: every index is in range, every connection joins an output to an
+//! input of the same type, every input has at most one source.
+
+use crate::rational::Rational;
+
+/// FMI 2.0 scalar types that mrsim connects and records.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum VarType {
+    /// fmi2Real.
+    Real,
+    /// fmi2Integer (and Enumeration).
+    Integer,
+    /// fmi2Boolean.
+    Boolean,
+    /// fmi2String (parameters only; never connected).
+    String,
+}
+
+/// How a component advances.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Rate {
+    /// Takes any communication step: stepped from event to event it takes part in.
+    Continuous,
+    /// Steps only by this period, s (exact).
+    Periodic(Rational),
+}
+
+/// A variable of a component.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Port {
+    /// Variable name as in the model description (`theta[1]`).
+    pub name: String,
+    /// Value reference.
+    pub vr: u32,
+    /// Type.
+    pub ty: VarType,
+    /// Unit, if the model description declares one.
+    pub unit: Option<String>,
+}
+
+/// A value bound to a parameter (or an input's start) before initialisation.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Value {
+    /// Real.
+    Real(f64),
+    /// Integer.
+    Integer(i32),
+    /// Boolean.
+    Boolean(bool),
+    /// String.
+    String(String),
+}
+
+/// One FMU instance of the system.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Component {
+    /// Instance name (unique in the system).
+    pub name: String,
+    /// How it advances.
+    pub rate: Rate,
+    /// Its inputs (causality = input).
+    pub inputs: Vec<Port>,
+    /// Its outputs (causality = output).
+    pub outputs: Vec<Port>,
+    /// For each output (same index as `outputs`): the indices into `inputs` it depends on at the
+    /// same instant; `None` when the model description declares no `dependencies` (= all inputs).
+    pub output_dependencies: Vec<Option<Vec<usize>>>,
+    /// Parameter values to set before initialisation: (port, value). Overrides FMU start values.
+    pub parameters: Vec<(Port, Value)>,
+}
+
+/// output `(component, output index)` -> input `(component, input index)`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub struct Connection {
+    /// Source: component index and index into its `outputs`.
+    pub from: (usize, usize),
+    /// Destination: component index and index into its `inputs`.
+    pub to: (usize, usize),
+}
+
+/// The whole system, validated.
+#[derive(Debug, Clone, PartialEq)]
+pub struct System {
+    /// System name (from the .ssd, or the FMU's model name).
+    pub name: String,
+    /// Components in file order.
+    pub components: Vec<Component>,
+    /// Connections in file order.
+    pub connections: Vec<Connection>,
+    /// Start time, s (DefaultExperiment; 0 if absent).
+    pub start_time: Rational,
+    /// Stop time, s, if the file gives one.
+    pub stop_time: Option<Rational>,
+}

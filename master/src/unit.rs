@@ -1,0 +1,75 @@
+//! What the runner needs of an instantiated FMU (libcosim's slave interface, made small).
+//!
+//! `fmu::FmuUnit` implements it over a real FMI 2.0 binary; the runner's tests implement it
+//! with closures, so the runner is tested without any FMU file.
+
+use std::fmt;
+
+/// Worst FMI status a call returned, as the runner sees it.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Status {
+    /// fmi2Discard: the FMU could not complete the call (e.g. a step).
+    Discard,
+    /// fmi2Error.
+    Error,
+    /// fmi2Fatal: the instance is unusable.
+    Fatal,
+    /// fmi2Pending: asynchronous doStep, which mrsim does not request.
+    Pending,
+    /// The FMU is missing, did not load, or did something the standard forbids.
+    Import,
+}
+
+impl fmt::Display for Status {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(match self {
+            Self::Discard => "fmi2Discard",
+            Self::Error => "fmi2Error",
+            Self::Fatal => "fmi2Fatal",
+            Self::Pending => "fmi2Pending",
+            Self::Import => "import error",
+        })
+    }
+}
+
+/// A failed call: which component, which FMI function, at which simulation time, and what the
+/// FMU said (its last logged message, if any).
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+#[error("component `{component}`: {function} returned {status} at t = {time} s: {message}")]
+pub struct UnitError {
+    /// Component (instance) name.
+    pub component: String,
+    /// FMI function, e.g. "fmi2DoStep".
+    pub function: &'static str,
+    /// Simulation time of the call, s.
+    pub time: f64,
+    /// What the call returned.
+    pub status: Status,
+    /// The FMU's last log message, or mrsim's explanation.
+    pub message: String,
+}
+
+/// One instantiated co-simulation unit. Every call returns `Ok` only for fmi2OK/fmi2Warning
+/// (warnings are logged by the implementation).
+pub trait Unit {
+    /// fmi2SetupExperiment + fmi2EnterInitializationMode.
+    fn enter_initialization(&mut self, start: f64, stop: Option<f64>) -> Result<(), UnitError>;
+    /// fmi2ExitInitializationMode.
+    fn exit_initialization(&mut self) -> Result<(), UnitError>;
+    /// fmi2GetReal.
+    fn get_real(&mut self, vrs: &[u32], out: &mut [f64]) -> Result<(), UnitError>;
+    /// fmi2SetReal.
+    fn set_real(&mut self, vrs: &[u32], values: &[f64]) -> Result<(), UnitError>;
+    /// fmi2GetInteger.
+    fn get_integer(&mut self, vrs: &[u32], out: &mut [i32]) -> Result<(), UnitError>;
+    /// fmi2SetInteger.
+    fn set_integer(&mut self, vrs: &[u32], values: &[i32]) -> Result<(), UnitError>;
+    /// fmi2GetBoolean.
+    fn get_boolean(&mut self, vrs: &[u32], out: &mut [bool]) -> Result<(), UnitError>;
+    /// fmi2SetBoolean.
+    fn set_boolean(&mut self, vrs: &[u32], values: &[bool]) -> Result<(), UnitError>;
+    /// fmi2DoStep from communication point `t` over `h` (noSetFMUStatePriorToCurrentPoint = true).
+    fn do_step(&mut self, t: f64, h: f64) -> Result<(), UnitError>;
+    /// fmi2Terminate.
+    fn terminate(&mut self) -> Result<(), UnitError>;
+}
