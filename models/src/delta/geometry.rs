@@ -171,7 +171,7 @@ pub struct DeltaParams {
     pub half_forearm_mass: f64,
     /// I_m: motor + gearbox + shaft axial inertia reflected to the joint (kg·m²). 0.010 (S/A).
     pub motor_inertia: f64,
-    /// r_b: fraction of the forearm mass put at the platform end, in [0, 1]. 0.5 ([S2], §3.1 option A).
+    /// r_b: fraction of the forearm mass put at the platform end, in [0, 1]. 0.5 (\[S2\], §3.1 option A).
     pub forearm_split: f64,
     /// g: gravity (m/s²), acting along −e_z. 9.81 (§1).
     pub gravity: f64,

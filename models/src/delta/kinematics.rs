@@ -46,7 +46,7 @@ pub struct Singularity {
     pub inverse: bool,
     /// Direct (parallel) flag: |det N| < ε_N b³.
     pub direct: bool,
-    /// Both flags at once ([S2] Fig. 5d).
+    /// Both flags at once (\[S2\] Fig. 5d).
     pub combined: bool,
     /// κ(J) > κ_max (the runtime rule of §2.6 also refuses such moves).
     pub ill_conditioned: bool,
