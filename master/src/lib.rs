@@ -5,6 +5,14 @@
 //! hands samples to a `recorder`; `cli` only parses and reports.
 #![warn(missing_docs)]
 
+pub mod cli;
+pub mod fmu;
+pub mod load;
+pub mod plot;
 pub mod rational;
+pub mod recorder;
+pub mod runner;
+pub mod schedule;
+pub mod ssp;
 pub mod system;
 pub mod unit;

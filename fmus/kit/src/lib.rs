@@ -1,2 +1,514 @@
 //! fmu-kit: FMI 2.0 Co-Simulation export, written once.
+//!
+//! An FMU crate declares a variable table and implements [`Model`]; `export_fmi2!(MyModel);`
+//! generates the 34 `fmi2*` C symbols (each checked at compile time against the typedef of
+//! the official header, via `fmi-sys`) plus the packaging symbols
+//! `fmu_kit_model_description()` and `fmu_kit_documentation_html()`.
+//!
+//! The kit owns: the FMI 2.0 state machine (illegal call -> fmi2Error and "fmi2X: illegal call
+//! in state Y"), null-pointer, value-reference, type, causality and NaN/Inf checks,
+//! `catch_unwind` on every entry (a panic -> fmi2Fatal, state fatal, the host lives), logging
+//! through the importer's callback (format "%s", instance name on every call; OK-level lines
+//! only with debug logging on, errors always), FMU state get/set/serialize, and the
+//! modelDescription.xml / GUID / documentation generated from the table.
+//!
+//! Decisions worth knowing:
+//! - Parameters and inputs are held by the kit ([`Values`]). The model is built by
+//!   `Model::new(&values)` + `initialize` at fmi2ExitInitializationMode (earlier if an output
+//!   is read in initialisation mode). A bad parameter makes fmi2ExitInitializationMode return
+//!   fmi2Error with the model's message; the instance stays in initialisation mode, so the
+//!   parameter can be fixed and the call repeated.
+//! - Rejected calls (illegal order, bad arguments) return fmi2Error and change nothing. A model
+//!   error in `step` or `outputs` moves the instance to state error (getters, fmi2SetFMUstate,
+//!   fmi2Reset, fmi2Terminate and fmi2FreeInstance stay legal).
+//! - Periodic FMUs reject a step size other than the period (relative tolerance
+//!   [`TIME_TOLERANCE`]); every FMU rejects a communication point other than its current time.
+//!   The FMU's time after a step is `t + h` as given, never accumulated.
 #![warn(missing_docs)]
+
+mod instance;
+mod log;
+mod model;
+
+#[doc(hidden)]
+pub mod export;
+pub mod state;
+pub mod table;
+pub mod xml;
+
+pub use instance::{TIME_TOLERANCE, g17};
+pub use model::{Model, ModelError, StateReader, StateWriter, Values};
+pub use table::{
+    Causality, Initial, ModelInfo, Period, Rate, Unit, Value, VarType, Variability, Variable,
+};
+
+#[cfg(test)]
+mod tests;
+
+/// The raw FMI 2.0 C types of `fmi-sys` (for the macro; FMU crates never need them).
+#[doc(hidden)]
+pub use fmi_sys::fmi2 as sys;
+
+/// Check `M`'s table and generated XML; `export_fmi2!` runs this as a unit test in each FMU crate.
+pub fn check_model<M: Model>(model_identifier: &str) -> Result<(), String> {
+    table::validate(&M::INFO, M::VARIABLES)?;
+    xml::model_description(model_identifier, &M::INFO, M::VARIABLES)?;
+    xml::documentation_html(model_identifier, &M::INFO, M::VARIABLES)?;
+    Ok(())
+}
+
+/// Export `$model` (a type implementing [`Model`]) as an FMI 2.0 Co-Simulation FMU whose
+/// modelIdentifier is the crate name. Use once per cdylib crate, at the crate root.
+#[macro_export]
+macro_rules! export_fmi2 {
+    ($model:ty) => {
+        #[doc(hidden)]
+        type __FmuKitModel = $model;
+
+        /// The generated FMI 2.0 entry points (see the `fmu-kit` crate).
+        #[doc(hidden)]
+        #[allow(non_snake_case, missing_docs, clippy::missing_safety_doc)]
+        pub mod __fmu_kit_fmi2 {
+            use super::__FmuKitModel as M;
+            use ::std::ffi::c_char;
+            use $crate::export as e;
+            use $crate::state::Call;
+            use $crate::sys::*;
+
+            const ID: &str = env!("CARGO_CRATE_NAME");
+
+            // Every function forwards the importer's arguments unchanged; the kit checks
+            // them (null, lengths, state) as far as C allows, hence one SAFETY note for all:
+            // SAFETY (all bodies below): arguments come from an FMI 2.0 importer.
+
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2GetTypesPlatform() -> *const c_char {
+                e::get_types_platform()
+            }
+            const _: fmi2GetTypesPlatformTYPE = Some(fmi2GetTypesPlatform);
+
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2GetVersion() -> *const c_char {
+                e::get_version()
+            }
+            const _: fmi2GetVersionTYPE = Some(fmi2GetVersion);
+
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2SetDebugLogging(
+                c: fmi2Component,
+                on: fmi2Boolean,
+                n: usize,
+                cats: *const fmi2String,
+            ) -> fmi2Status {
+                // SAFETY: forwarded from the importer.
+                unsafe { e::set_debug_logging::<M>(c, on, n, cats) }
+            }
+            const _: fmi2SetDebugLoggingTYPE = Some(fmi2SetDebugLogging);
+
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2Instantiate(
+                name: fmi2String,
+                ty: fmi2Type,
+                guid: fmi2String,
+                res: fmi2String,
+                functions: *const fmi2CallbackFunctions,
+                visible: fmi2Boolean,
+                logging_on: fmi2Boolean,
+            ) -> fmi2Component {
+                // SAFETY: forwarded from the importer.
+                unsafe {
+                    e::instantiate::<M>(ID, name, ty, guid, res, functions, visible, logging_on)
+                }
+            }
+            const _: fmi2InstantiateTYPE = Some(fmi2Instantiate);
+
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2FreeInstance(c: fmi2Component) {
+                // SAFETY: forwarded from the importer.
+                unsafe { e::free_instance::<M>(c) }
+            }
+            const _: fmi2FreeInstanceTYPE = Some(fmi2FreeInstance);
+
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2SetupExperiment(
+                c: fmi2Component,
+                tol_defined: fmi2Boolean,
+                tol: fmi2Real,
+                start: fmi2Real,
+                stop_defined: fmi2Boolean,
+                stop: fmi2Real,
+            ) -> fmi2Status {
+                // SAFETY: forwarded from the importer.
+                unsafe { e::setup_experiment::<M>(c, tol_defined, tol, start, stop_defined, stop) }
+            }
+            const _: fmi2SetupExperimentTYPE = Some(fmi2SetupExperiment);
+
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2EnterInitializationMode(c: fmi2Component) -> fmi2Status {
+                // SAFETY: forwarded from the importer.
+                unsafe { e::enter_initialization_mode::<M>(c) }
+            }
+            const _: fmi2EnterInitializationModeTYPE = Some(fmi2EnterInitializationMode);
+
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2ExitInitializationMode(c: fmi2Component) -> fmi2Status {
+                // SAFETY: forwarded from the importer.
+                unsafe { e::exit_initialization_mode::<M>(c) }
+            }
+            const _: fmi2ExitInitializationModeTYPE = Some(fmi2ExitInitializationMode);
+
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2Terminate(c: fmi2Component) -> fmi2Status {
+                // SAFETY: forwarded from the importer.
+                unsafe { e::terminate::<M>(c) }
+            }
+            const _: fmi2TerminateTYPE = Some(fmi2Terminate);
+
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2Reset(c: fmi2Component) -> fmi2Status {
+                // SAFETY: forwarded from the importer.
+                unsafe { e::reset::<M>(c) }
+            }
+            const _: fmi2ResetTYPE = Some(fmi2Reset);
+
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2GetReal(
+                c: fmi2Component,
+                vr: *const fmi2ValueReference,
+                n: usize,
+                v: *mut fmi2Real,
+            ) -> fmi2Status {
+                // SAFETY: forwarded from the importer.
+                unsafe { e::get_real::<M>(c, vr, n, v) }
+            }
+            const _: fmi2GetRealTYPE = Some(fmi2GetReal);
+
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2GetInteger(
+                c: fmi2Component,
+                vr: *const fmi2ValueReference,
+                n: usize,
+                v: *mut fmi2Integer,
+            ) -> fmi2Status {
+                // SAFETY: forwarded from the importer.
+                unsafe { e::get_integer::<M>(c, vr, n, v) }
+            }
+            const _: fmi2GetIntegerTYPE = Some(fmi2GetInteger);
+
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2GetBoolean(
+                c: fmi2Component,
+                vr: *const fmi2ValueReference,
+                n: usize,
+                v: *mut fmi2Boolean,
+            ) -> fmi2Status {
+                // SAFETY: forwarded from the importer.
+                unsafe { e::get_boolean::<M>(c, vr, n, v) }
+            }
+            const _: fmi2GetBooleanTYPE = Some(fmi2GetBoolean);
+
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2GetString(
+                c: fmi2Component,
+                vr: *const fmi2ValueReference,
+                n: usize,
+                v: *mut fmi2String,
+            ) -> fmi2Status {
+                // SAFETY: forwarded from the importer.
+                unsafe { e::string_access::<M>(c, "fmi2GetString", Call::Get, vr, n, v.is_null()) }
+            }
+            const _: fmi2GetStringTYPE = Some(fmi2GetString);
+
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2SetReal(
+                c: fmi2Component,
+                vr: *const fmi2ValueReference,
+                n: usize,
+                v: *const fmi2Real,
+            ) -> fmi2Status {
+                // SAFETY: forwarded from the importer.
+                unsafe { e::set_real::<M>(c, vr, n, v) }
+            }
+            const _: fmi2SetRealTYPE = Some(fmi2SetReal);
+
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2SetInteger(
+                c: fmi2Component,
+                vr: *const fmi2ValueReference,
+                n: usize,
+                v: *const fmi2Integer,
+            ) -> fmi2Status {
+                // SAFETY: forwarded from the importer.
+                unsafe { e::set_integer::<M>(c, vr, n, v) }
+            }
+            const _: fmi2SetIntegerTYPE = Some(fmi2SetInteger);
+
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2SetBoolean(
+                c: fmi2Component,
+                vr: *const fmi2ValueReference,
+                n: usize,
+                v: *const fmi2Boolean,
+            ) -> fmi2Status {
+                // SAFETY: forwarded from the importer.
+                unsafe { e::set_boolean::<M>(c, vr, n, v) }
+            }
+            const _: fmi2SetBooleanTYPE = Some(fmi2SetBoolean);
+
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2SetString(
+                c: fmi2Component,
+                vr: *const fmi2ValueReference,
+                n: usize,
+                v: *const fmi2String,
+            ) -> fmi2Status {
+                // SAFETY: forwarded from the importer.
+                unsafe { e::string_access::<M>(c, "fmi2SetString", Call::Set, vr, n, v.is_null()) }
+            }
+            const _: fmi2SetStringTYPE = Some(fmi2SetString);
+
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2GetFMUstate(
+                c: fmi2Component,
+                s: *mut fmi2FMUstate,
+            ) -> fmi2Status {
+                // SAFETY: forwarded from the importer.
+                unsafe { e::get_fmu_state::<M>(c, s) }
+            }
+            const _: fmi2GetFMUstateTYPE = Some(fmi2GetFMUstate);
+
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2SetFMUstate(
+                c: fmi2Component,
+                s: fmi2FMUstate,
+            ) -> fmi2Status {
+                // SAFETY: forwarded from the importer.
+                unsafe { e::set_fmu_state::<M>(c, s) }
+            }
+            const _: fmi2SetFMUstateTYPE = Some(fmi2SetFMUstate);
+
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2FreeFMUstate(
+                c: fmi2Component,
+                s: *mut fmi2FMUstate,
+            ) -> fmi2Status {
+                // SAFETY: forwarded from the importer.
+                unsafe { e::free_fmu_state::<M>(c, s) }
+            }
+            const _: fmi2FreeFMUstateTYPE = Some(fmi2FreeFMUstate);
+
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2SerializedFMUstateSize(
+                c: fmi2Component,
+                s: fmi2FMUstate,
+                size: *mut usize,
+            ) -> fmi2Status {
+                // SAFETY: forwarded from the importer.
+                unsafe { e::serialized_fmu_state_size::<M>(c, s, size) }
+            }
+            const _: fmi2SerializedFMUstateSizeTYPE = Some(fmi2SerializedFMUstateSize);
+
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2SerializeFMUstate(
+                c: fmi2Component,
+                s: fmi2FMUstate,
+                buf: *mut fmi2Byte,
+                size: usize,
+            ) -> fmi2Status {
+                // SAFETY: forwarded from the importer.
+                unsafe { e::serialize_fmu_state::<M>(c, s, buf, size) }
+            }
+            const _: fmi2SerializeFMUstateTYPE = Some(fmi2SerializeFMUstate);
+
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
+                c: fmi2Component,
+                buf: *const fmi2Byte,
+                size: usize,
+                s: *mut fmi2FMUstate,
+            ) -> fmi2Status {
+                // SAFETY: forwarded from the importer.
+                unsafe { e::deserialize_fmu_state::<M>(c, buf, size, s) }
+            }
+            const _: fmi2DeSerializeFMUstateTYPE = Some(fmi2DeSerializeFMUstate);
+
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2GetDirectionalDerivative(
+                c: fmi2Component,
+                _u: *const fmi2ValueReference,
+                _nu: usize,
+                _k: *const fmi2ValueReference,
+                _nk: usize,
+                _dk: *const fmi2Real,
+                _du: *mut fmi2Real,
+            ) -> fmi2Status {
+                // SAFETY: forwarded from the importer.
+                unsafe {
+                    e::unsupported::<M>(
+                        c,
+                        "fmi2GetDirectionalDerivative",
+                        Call::DirectionalDerivative,
+                        "providesDirectionalDerivative is false",
+                    )
+                }
+            }
+            const _: fmi2GetDirectionalDerivativeTYPE = Some(fmi2GetDirectionalDerivative);
+
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2SetRealInputDerivatives(
+                c: fmi2Component,
+                _vr: *const fmi2ValueReference,
+                _n: usize,
+                _order: *const fmi2Integer,
+                _v: *const fmi2Real,
+            ) -> fmi2Status {
+                // SAFETY: forwarded from the importer.
+                unsafe {
+                    e::unsupported::<M>(
+                        c,
+                        "fmi2SetRealInputDerivatives",
+                        Call::SetInputDerivatives,
+                        "canInterpolateInputs is false",
+                    )
+                }
+            }
+            const _: fmi2SetRealInputDerivativesTYPE = Some(fmi2SetRealInputDerivatives);
+
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2GetRealOutputDerivatives(
+                c: fmi2Component,
+                _vr: *const fmi2ValueReference,
+                _n: usize,
+                _order: *const fmi2Integer,
+                _v: *mut fmi2Real,
+            ) -> fmi2Status {
+                // SAFETY: forwarded from the importer.
+                unsafe {
+                    e::unsupported::<M>(
+                        c,
+                        "fmi2GetRealOutputDerivatives",
+                        Call::GetOutputDerivatives,
+                        "maxOutputDerivativeOrder is 0",
+                    )
+                }
+            }
+            const _: fmi2GetRealOutputDerivativesTYPE = Some(fmi2GetRealOutputDerivatives);
+
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2DoStep(
+                c: fmi2Component,
+                t: fmi2Real,
+                h: fmi2Real,
+                no_set_prior: fmi2Boolean,
+            ) -> fmi2Status {
+                // SAFETY: forwarded from the importer.
+                unsafe { e::do_step::<M>(c, t, h, no_set_prior) }
+            }
+            const _: fmi2DoStepTYPE = Some(fmi2DoStep);
+
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2CancelStep(c: fmi2Component) -> fmi2Status {
+                // SAFETY: forwarded from the importer.
+                unsafe {
+                    e::unsupported::<M>(
+                        c,
+                        "fmi2CancelStep",
+                        Call::CancelStep,
+                        "fmi2DoStep never returns fmi2Pending",
+                    )
+                }
+            }
+            const _: fmi2CancelStepTYPE = Some(fmi2CancelStep);
+
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2GetStatus(
+                c: fmi2Component,
+                k: fmi2StatusKind,
+                v: *mut fmi2Status,
+            ) -> fmi2Status {
+                // SAFETY: forwarded from the importer.
+                unsafe { e::get_status::<M>(c, k, v) }
+            }
+            const _: fmi2GetStatusTYPE = Some(fmi2GetStatus);
+
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2GetRealStatus(
+                c: fmi2Component,
+                k: fmi2StatusKind,
+                v: *mut fmi2Real,
+            ) -> fmi2Status {
+                // SAFETY: forwarded from the importer.
+                unsafe { e::get_real_status::<M>(c, k, v) }
+            }
+            const _: fmi2GetRealStatusTYPE = Some(fmi2GetRealStatus);
+
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2GetIntegerStatus(
+                c: fmi2Component,
+                k: fmi2StatusKind,
+                v: *mut fmi2Integer,
+            ) -> fmi2Status {
+                // SAFETY: forwarded from the importer.
+                unsafe { e::get_integer_status::<M>(c, k, v) }
+            }
+            const _: fmi2GetIntegerStatusTYPE = Some(fmi2GetIntegerStatus);
+
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2GetBooleanStatus(
+                c: fmi2Component,
+                k: fmi2StatusKind,
+                v: *mut fmi2Boolean,
+            ) -> fmi2Status {
+                // SAFETY: forwarded from the importer.
+                unsafe { e::get_boolean_status::<M>(c, k, v) }
+            }
+            const _: fmi2GetBooleanStatusTYPE = Some(fmi2GetBooleanStatus);
+
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2GetStringStatus(
+                c: fmi2Component,
+                k: fmi2StatusKind,
+                v: *mut fmi2String,
+            ) -> fmi2Status {
+                // SAFETY: forwarded from the importer.
+                unsafe { e::get_string_status::<M>(c, k, v) }
+            }
+            const _: fmi2GetStringStatusTYPE = Some(fmi2GetStringStatus);
+
+            /// modelDescription.xml, NUL-terminated, static (packaging contract with xtask).
+            #[unsafe(no_mangle)]
+            pub extern "C" fn fmu_kit_model_description() -> *const c_char {
+                static TEXT: ::std::sync::OnceLock<Option<::std::ffi::CString>> =
+                    ::std::sync::OnceLock::new();
+                e::static_text(&TEXT, "modelDescription.xml", || {
+                    $crate::xml::model_description(
+                        ID,
+                        &<M as $crate::Model>::INFO,
+                        <M as $crate::Model>::VARIABLES,
+                    )
+                })
+            }
+
+            /// documentation/index.html, NUL-terminated, static (packaging contract with xtask).
+            #[unsafe(no_mangle)]
+            pub extern "C" fn fmu_kit_documentation_html() -> *const c_char {
+                static TEXT: ::std::sync::OnceLock<Option<::std::ffi::CString>> =
+                    ::std::sync::OnceLock::new();
+                e::static_text(&TEXT, "documentation/index.html", || {
+                    $crate::xml::documentation_html(
+                        ID,
+                        &<M as $crate::Model>::INFO,
+                        <M as $crate::Model>::VARIABLES,
+                    )
+                })
+            }
+
+            #[test]
+            fn fmu_kit_table_is_valid() {
+                if let Err(e) = $crate::check_model::<M>(ID) {
+                    panic!("{e}");
+                }
+            }
+        }
+    };
+}

@@ -1,0 +1,310 @@
+//! The trait an FMU crate implements, the values the kit hands it, and the byte helpers for
+//! FMU-state serialisation.
+
+use crate::table::{ModelInfo, Value, VarType, Variable};
+
+/// A model error: one sentence naming the variable, the value and the time
+/// ("T_c must be > 0 and finite, but was -1."). The kit logs it with the instance name and
+/// returns fmi2Error.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct ModelError(pub String);
+
+impl ModelError {
+    /// An error with this message.
+    pub fn new(msg: impl Into<String>) -> Self {
+        ModelError(msg.into())
+    }
+}
+
+impl std::fmt::Display for ModelError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(&self.0)
+    }
+}
+
+impl std::error::Error for ModelError {}
+
+impl From<String> for ModelError {
+    fn from(s: String) -> Self {
+        ModelError(s)
+    }
+}
+
+impl From<&str> for ModelError {
+    fn from(s: &str) -> Self {
+        ModelError(s.to_owned())
+    }
+}
+
+/// Current values of the knowns (parameters and inputs), indexed by value reference.
+/// The kit owns them: it fills them from the start values, applies every fmi2Set*, and hands
+/// them to the model in `new`, `step`, `outputs` and `tune`.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Values {
+    slots: Vec<Option<Value>>,
+}
+
+impl Values {
+    /// The start values of every parameter and input of `vars`.
+    pub fn from_starts(vars: &[Variable]) -> Self {
+        let len = vars.iter().map(|v| v.vr as usize + 1).max().unwrap_or(0);
+        let mut slots = vec![None; len];
+        for v in vars.iter().filter(|v| v.is_settable()) {
+            slots[v.vr as usize] = v.start;
+        }
+        Values { slots }
+    }
+
+    /// The value stored for `vr`, if it is a known.
+    pub fn get(&self, vr: u32) -> Option<Value> {
+        self.slots.get(vr as usize).copied().flatten()
+    }
+
+    pub(crate) fn set(&mut self, vr: u32, v: Value) {
+        if let Some(slot) = self.slots.get_mut(vr as usize) {
+            *slot = Some(v);
+        }
+    }
+
+    pub(crate) fn slots(&self) -> &[Option<Value>] {
+        &self.slots
+    }
+
+    pub(crate) fn from_slots(slots: Vec<Option<Value>>) -> Self {
+        Values { slots }
+    }
+
+    fn wrong(&self, vr: u32, ty: VarType) -> ! {
+        // A model bug (a value reference constant that does not match the table); the kit
+        // turns the panic into fmi2Fatal with this message.
+        panic!("Values: vr {vr} is not a {ty:?} parameter or input of the table")
+    }
+
+    /// Real parameter or input `vr`. Panics (-> fmi2Fatal) if the table has no such known.
+    pub fn real(&self, vr: u32) -> f64 {
+        match self.get(vr) {
+            Some(Value::Real(x)) => x,
+            _ => self.wrong(vr, VarType::Real),
+        }
+    }
+
+    /// Integer parameter or input `vr`.
+    pub fn integer(&self, vr: u32) -> i32 {
+        match self.get(vr) {
+            Some(Value::Integer(x)) => x,
+            _ => self.wrong(vr, VarType::Integer),
+        }
+    }
+
+    /// Boolean parameter or input `vr`.
+    pub fn boolean(&self, vr: u32) -> bool {
+        match self.get(vr) {
+            Some(Value::Boolean(x)) => x,
+            _ => self.wrong(vr, VarType::Boolean),
+        }
+    }
+
+    /// Several Reals at once, e.g. `let tau = v.reals([TAU1, TAU2, TAU3]);`.
+    pub fn reals<const N: usize>(&self, vrs: [u32; N]) -> [f64; N] {
+        vrs.map(|vr| self.real(vr))
+    }
+}
+
+/// A co-simulation model. The kit calls it only with value references of the right type and
+/// causality, in a legal order, with finite inputs; it never sees an FMI type.
+///
+/// Life cycle: `new(values)` and `initialize(values, t0)` at fmi2ExitInitializationMode (or
+/// earlier, when the importer reads an output during initialisation mode; a later set in
+/// initialisation mode throws that model away and the next read builds a new one). Then, per
+/// communication step, `step(values, t, h)`: afterwards the state is valid at `t + h`.
+/// `outputs(values)` is called before any read of an output when a known changed or a step
+/// happened since the last call, so outputs with direct feedthrough see the newest inputs.
+pub trait Model: Clone + Send + Sized + 'static {
+    /// Model-level facts: name, description, rate, default experiment, extra units.
+    const INFO: ModelInfo;
+    /// The variable table.
+    const VARIABLES: &'static [Variable];
+
+    /// Build from the parameter and input values (start values overridden by fmi2Set*).
+    /// A bad parameter gives `Err`, which becomes fmi2Error of fmi2ExitInitializationMode.
+    fn new(values: &Values) -> Result<Self, ModelError>;
+
+    /// Called once after `new`, with the start time given to fmi2SetupExperiment.
+    fn initialize(&mut self, values: &Values, t0: f64) -> Result<(), ModelError> {
+        let _ = (values, t0);
+        Ok(())
+    }
+
+    /// Advance from `t` to `t + h` with the inputs in `values` (held over the step).
+    fn step(&mut self, values: &Values, t: f64, h: f64) -> Result<(), ModelError>;
+
+    /// Compute the outputs from the state and the current inputs (direct feedthrough).
+    /// Models whose outputs are pure state leave the default.
+    fn outputs(&mut self, values: &Values) -> Result<(), ModelError> {
+        let _ = values;
+        Ok(())
+    }
+
+    /// A tunable parameter `vr` was set between steps; `values` already holds the new value.
+    /// `Err` rejects it (the kit restores the old value).
+    fn tune(&mut self, values: &Values, vr: u32) -> Result<(), ModelError> {
+        let _ = (values, vr);
+        Ok(())
+    }
+
+    /// Value of a Real output, local or calculated parameter (`None`: the model does not know
+    /// `vr`, which the kit reports as an error naming the variable).
+    fn get_real(&self, vr: u32) -> Option<f64> {
+        let _ = vr;
+        None
+    }
+
+    /// Value of an Integer output, local or calculated parameter.
+    fn get_integer(&self, vr: u32) -> Option<i32> {
+        let _ = vr;
+        None
+    }
+
+    /// Value of a Boolean output, local or calculated parameter.
+    fn get_boolean(&self, vr: u32) -> Option<bool> {
+        let _ = vr;
+        None
+    }
+
+    /// The communication period of this instance. Defaults to the table's; a model whose
+    /// period is a parameter overrides it. fmi2DoStep rejects any other step size.
+    fn period(&self) -> Option<f64> {
+        Self::INFO.period()
+    }
+
+    /// Write every piece of state that `initialize`, `step`, `outputs` or `tune` change.
+    /// Parameters and inputs are saved by the kit.
+    fn save_state(&self, w: &mut StateWriter);
+
+    /// Read back what `save_state` wrote, into a model fresh from `new` (same values).
+    fn load_state(&mut self, r: &mut StateReader<'_>) -> Result<(), ModelError>;
+}
+
+/// Little-endian byte writer for [`Model::save_state`].
+#[derive(Default, Debug)]
+pub struct StateWriter {
+    buf: Vec<u8>,
+}
+
+impl StateWriter {
+    /// An empty writer.
+    pub fn new() -> Self {
+        Self::default()
+    }
+    /// The bytes written so far.
+    pub fn into_bytes(self) -> Vec<u8> {
+        self.buf
+    }
+    /// Raw bytes.
+    pub fn bytes(&mut self, b: &[u8]) {
+        self.buf.extend_from_slice(b);
+    }
+    /// One f64 (bit-exact, NaN payloads included).
+    pub fn f64(&mut self, x: f64) {
+        self.bytes(&x.to_bits().to_le_bytes());
+    }
+    /// One u64.
+    pub fn u64(&mut self, x: u64) {
+        self.bytes(&x.to_le_bytes());
+    }
+    /// One i32.
+    pub fn i32(&mut self, x: i32) {
+        self.bytes(&x.to_le_bytes());
+    }
+    /// One bool.
+    pub fn bool(&mut self, x: bool) {
+        self.bytes(&[x as u8]);
+    }
+    /// A slice of f64 with its length.
+    pub fn f64s(&mut self, xs: &[f64]) {
+        self.u64(xs.len() as u64);
+        xs.iter().for_each(|&x| self.f64(x));
+    }
+}
+
+/// Reader matching [`StateWriter`]; every read fails cleanly on truncated input.
+#[derive(Debug)]
+pub struct StateReader<'a> {
+    bytes: &'a [u8],
+    pos: usize,
+}
+
+impl<'a> StateReader<'a> {
+    /// Read from `bytes`.
+    pub fn new(bytes: &'a [u8]) -> Self {
+        StateReader { bytes, pos: 0 }
+    }
+    /// Bytes not read yet.
+    pub fn remaining(&self) -> usize {
+        self.bytes.len() - self.pos
+    }
+    /// `n` raw bytes.
+    pub fn bytes(&mut self, n: usize) -> Result<&'a [u8], ModelError> {
+        if self.remaining() < n {
+            return Err(ModelError(format!(
+                "serialized FMU state is truncated: needed {n} more bytes at offset {}, {} left",
+                self.pos,
+                self.remaining()
+            )));
+        }
+        let b = &self.bytes[self.pos..self.pos + n];
+        self.pos += n;
+        Ok(b)
+    }
+    fn array<const N: usize>(&mut self) -> Result<[u8; N], ModelError> {
+        let mut a = [0; N];
+        a.copy_from_slice(self.bytes(N)?);
+        Ok(a)
+    }
+    /// One f64.
+    pub fn f64(&mut self) -> Result<f64, ModelError> {
+        Ok(f64::from_bits(u64::from_le_bytes(self.array()?)))
+    }
+    /// One u64.
+    pub fn u64(&mut self) -> Result<u64, ModelError> {
+        Ok(u64::from_le_bytes(self.array()?))
+    }
+    /// One i32.
+    pub fn i32(&mut self) -> Result<i32, ModelError> {
+        Ok(i32::from_le_bytes(self.array()?))
+    }
+    /// One bool (a byte other than 0 or 1 is an error).
+    pub fn bool(&mut self) -> Result<bool, ModelError> {
+        match self.array::<1>()?[0] {
+            0 => Ok(false),
+            1 => Ok(true),
+            b => Err(ModelError(format!(
+                "serialized FMU state: bad bool byte {b}"
+            ))),
+        }
+    }
+    /// A slice written by [`StateWriter::f64s`], into `out` (its length must match).
+    pub fn f64s_into(&mut self, out: &mut [f64]) -> Result<(), ModelError> {
+        let n = self.u64()?;
+        if n != out.len() as u64 {
+            return Err(ModelError(format!(
+                "serialized FMU state: expected {} values but found {n}",
+                out.len()
+            )));
+        }
+        out.iter_mut().try_for_each(|x| {
+            *x = self.f64()?;
+            Ok(())
+        })
+    }
+    /// A slice written by [`StateWriter::f64s`], as a new Vec.
+    pub fn f64s(&mut self) -> Result<Vec<f64>, ModelError> {
+        let n = self.u64()?;
+        if n > (self.remaining() / 8) as u64 {
+            return Err(ModelError(format!(
+                "serialized FMU state: {n} values do not fit"
+            )));
+        }
+        (0..n).map(|_| self.f64()).collect()
+    }
+}

@@ -1,0 +1,598 @@
+//! The variable table: the one source of truth for value references, types, causality,
+//! start values, units and feedthrough. modelDescription.xml, the GUID and the HTML page are
+//! generated from it (see `xml.rs`), so they cannot drift from the code.
+
+/// Data type of a scalar variable.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum VarType {
+    /// `fmi2Real` (f64).
+    Real,
+    /// `fmi2Integer` (i32).
+    Integer,
+    /// `fmi2Boolean` (bool).
+    Boolean,
+}
+
+/// FMI 2.0 causality.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Causality {
+    /// Set by the user before (or, if tunable, during) the simulation.
+    Parameter,
+    /// Computed from parameters during initialisation.
+    CalculatedParameter,
+    /// Set by the master at communication points.
+    Input,
+    /// Read by the master.
+    Output,
+    /// Internal, readable for inspection.
+    Local,
+    /// The independent variable (time).
+    Independent,
+}
+
+/// FMI 2.0 variability.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Variability {
+    /// Never changes.
+    Constant,
+    /// Fixed after initialisation.
+    Fixed,
+    /// Changes only when set between steps (parameters).
+    Tunable,
+    /// Changes only at communication points.
+    Discrete,
+    /// May change at any time (Real only).
+    Continuous,
+}
+
+/// FMI 2.0 `initial` attribute.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Initial {
+    /// The start value is used as given.
+    Exact,
+    /// The start value is a guess, the FMU may change it during initialisation.
+    Approx,
+    /// Computed by the FMU during initialisation, no start value.
+    Calculated,
+}
+
+/// A typed value (start values, values passed to [`crate::Values`]).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Value {
+    /// A Real.
+    Real(f64),
+    /// An Integer.
+    Integer(i32),
+    /// A Boolean.
+    Boolean(bool),
+}
+
+impl Value {
+    /// The type of this value.
+    pub const fn ty(&self) -> VarType {
+        match self {
+            Value::Real(_) => VarType::Real,
+            Value::Integer(_) => VarType::Integer,
+            Value::Boolean(_) => VarType::Boolean,
+        }
+    }
+}
+
+/// One scalar variable. Build it with the `const` builders:
+/// `Variable::real("T_c", VR_TC).parameter().start(1.0).unit("s").desc("time constant")`.
+#[derive(Clone, Copy, Debug)]
+pub struct Variable {
+    /// Structured name, e.g. `theta[1]`, `R[1,2]`.
+    pub name: &'static str,
+    /// Value reference, unique over the whole table (all types).
+    pub vr: u32,
+    /// Data type.
+    pub ty: VarType,
+    /// Causality.
+    pub causality: Causality,
+    /// Variability.
+    pub variability: Variability,
+    /// `initial`; `None` writes no attribute (required for inputs and independent).
+    pub initial: Option<Initial>,
+    /// Start value; must have the variable's type.
+    pub start: Option<Value>,
+    /// Unit name (Real only), declared in UnitDefinitions.
+    pub unit: Option<&'static str>,
+    /// One-line description.
+    pub description: &'static str,
+    /// Outputs only: names of the inputs this output depends on at the same instant.
+    /// `None` = not declared (depends on every input), `Some(&[])` = no direct feedthrough.
+    pub dependencies: Option<&'static [&'static str]>,
+}
+
+impl Variable {
+    const fn new(name: &'static str, vr: u32, ty: VarType) -> Self {
+        Variable {
+            name,
+            vr,
+            ty,
+            causality: Causality::Local,
+            variability: if matches!(ty, VarType::Real) {
+                Variability::Continuous
+            } else {
+                Variability::Discrete
+            },
+            initial: None,
+            start: None,
+            unit: None,
+            description: "",
+            dependencies: None,
+        }
+    }
+    /// A Real variable (local, continuous until a causality builder says otherwise).
+    pub const fn real(name: &'static str, vr: u32) -> Self {
+        Self::new(name, vr, VarType::Real)
+    }
+    /// An Integer variable (local, discrete).
+    pub const fn integer(name: &'static str, vr: u32) -> Self {
+        Self::new(name, vr, VarType::Integer)
+    }
+    /// A Boolean variable (local, discrete).
+    pub const fn boolean(name: &'static str, vr: u32) -> Self {
+        Self::new(name, vr, VarType::Boolean)
+    }
+    /// Fixed parameter (set before initialisation only), `initial="exact"`; needs a start.
+    pub const fn parameter(mut self) -> Self {
+        self.causality = Causality::Parameter;
+        self.variability = Variability::Fixed;
+        self.initial = Some(Initial::Exact);
+        self
+    }
+    /// Tunable parameter (may also be set between steps), `initial="exact"`; needs a start.
+    pub const fn tunable(self) -> Self {
+        let mut v = self.parameter();
+        v.variability = Variability::Tunable;
+        v
+    }
+    /// Calculated parameter (`initial="calculated"`, fixed), read from the model.
+    pub const fn calculated_parameter(mut self) -> Self {
+        self.causality = Causality::CalculatedParameter;
+        self.variability = Variability::Fixed;
+        self.initial = Some(Initial::Calculated);
+        self
+    }
+    /// Input (continuous for Real, discrete otherwise); needs a start.
+    pub const fn input(mut self) -> Self {
+        self.causality = Causality::Input;
+        self.initial = None;
+        self
+    }
+    /// Output, `initial="calculated"` (continuous for Real, discrete otherwise).
+    pub const fn output(mut self) -> Self {
+        self.causality = Causality::Output;
+        self.initial = Some(Initial::Calculated);
+        self
+    }
+    /// Local variable, `initial="calculated"`.
+    pub const fn local(mut self) -> Self {
+        self.causality = Causality::Local;
+        self.initial = Some(Initial::Calculated);
+        self
+    }
+    /// The independent variable (time); the kit answers its value itself.
+    pub const fn independent(mut self) -> Self {
+        self.causality = Causality::Independent;
+        self.variability = Variability::Continuous;
+        self.initial = None;
+        self
+    }
+    /// Override the variability (e.g. `Discrete` for a sampled Real output).
+    pub const fn variability(mut self, v: Variability) -> Self {
+        self.variability = v;
+        self
+    }
+    /// Override `initial`.
+    pub const fn initial(mut self, i: Initial) -> Self {
+        self.initial = Some(i);
+        self
+    }
+    /// Real start value.
+    pub const fn start(mut self, v: f64) -> Self {
+        self.start = Some(Value::Real(v));
+        self
+    }
+    /// Integer start value.
+    pub const fn start_int(mut self, v: i32) -> Self {
+        self.start = Some(Value::Integer(v));
+        self
+    }
+    /// Boolean start value.
+    pub const fn start_bool(mut self, v: bool) -> Self {
+        self.start = Some(Value::Boolean(v));
+        self
+    }
+    /// Unit (Real only), e.g. `"rad/s"`; must be in [`SI_UNITS`] or the model's extra units.
+    pub const fn unit(mut self, u: &'static str) -> Self {
+        self.unit = Some(u);
+        self
+    }
+    /// Description.
+    pub const fn desc(mut self, d: &'static str) -> Self {
+        self.description = d;
+        self
+    }
+    /// Output depends (at the same instant) on exactly these inputs.
+    pub const fn depends_on(mut self, inputs: &'static [&'static str]) -> Self {
+        self.dependencies = Some(inputs);
+        self
+    }
+    /// Output is state: no direct feedthrough (`dependencies=""`).
+    pub const fn no_feedthrough(self) -> Self {
+        self.depends_on(&[])
+    }
+
+    /// Can the importer set this variable at all (parameters and inputs)?
+    pub fn is_settable(&self) -> bool {
+        matches!(self.causality, Causality::Parameter | Causality::Input)
+    }
+}
+
+/// A unit with its SI base-unit exponents (FMI 2.0 `<Unit><BaseUnit .../></Unit>`).
+#[derive(Clone, Copy, Debug)]
+pub struct Unit {
+    /// Unit name as used in `Variable::unit`.
+    pub name: &'static str,
+    /// Exponents of kg, m, s, A, K, mol, cd, rad.
+    pub exponents: [i8; 8],
+    /// value_in_base_units = factor * value + offset.
+    pub factor: f64,
+    /// See `factor`.
+    pub offset: f64,
+}
+
+impl Unit {
+    /// A unit that is a product of powers of the base units (`[kg, m, s, A, K, mol, cd, rad]`).
+    pub const fn si(name: &'static str, exponents: [i8; 8]) -> Self {
+        Unit {
+            name,
+            exponents,
+            factor: 1.0,
+            offset: 0.0,
+        }
+    }
+    /// A scaled unit (e.g. `deg` = pi/180 rad).
+    pub const fn scaled(name: &'static str, exponents: [i8; 8], factor: f64) -> Self {
+        Unit {
+            name,
+            exponents,
+            factor,
+            offset: 0.0,
+        }
+    }
+}
+
+/// Base-unit names in the order of [`Unit::exponents`].
+pub const BASE_UNITS: [&str; 8] = ["kg", "m", "s", "A", "K", "mol", "cd", "rad"];
+
+/// Units every model may use without declaring them.
+pub const SI_UNITS: &[Unit] = &[
+    Unit::si("1", [0, 0, 0, 0, 0, 0, 0, 0]),
+    Unit::si("s", [0, 0, 1, 0, 0, 0, 0, 0]),
+    Unit::si("1/s", [0, 0, -1, 0, 0, 0, 0, 0]),
+    Unit::si("Hz", [0, 0, -1, 0, 0, 0, 0, 0]),
+    Unit::si("m", [0, 1, 0, 0, 0, 0, 0, 0]),
+    Unit::si("m/s", [0, 1, -1, 0, 0, 0, 0, 0]),
+    Unit::si("m/s2", [0, 1, -2, 0, 0, 0, 0, 0]),
+    Unit::si("m/s3", [0, 1, -3, 0, 0, 0, 0, 0]),
+    Unit::si("m2", [0, 2, 0, 0, 0, 0, 0, 0]),
+    Unit::si("rad", [0, 0, 0, 0, 0, 0, 0, 1]),
+    Unit::si("rad/s", [0, 0, -1, 0, 0, 0, 0, 1]),
+    Unit::si("rad/s2", [0, 0, -2, 0, 0, 0, 0, 1]),
+    Unit::scaled(
+        "deg",
+        [0, 0, 0, 0, 0, 0, 0, 1],
+        std::f64::consts::PI / 180.0,
+    ),
+    Unit::si("kg", [1, 0, 0, 0, 0, 0, 0, 0]),
+    Unit::si("kg.m2", [1, 2, 0, 0, 0, 0, 0, 0]),
+    Unit::si("N", [1, 1, -2, 0, 0, 0, 0, 0]),
+    Unit::si("N.m", [1, 2, -2, 0, 0, 0, 0, 0]),
+    Unit::si("N.m/rad", [1, 2, -2, 0, 0, 0, 0, -1]),
+    Unit::si("N.m.s/rad", [1, 2, -1, 0, 0, 0, 0, -1]),
+    Unit::si("N/m", [1, 0, -2, 0, 0, 0, 0, 0]),
+    Unit::si("N.s/m", [1, 0, -1, 0, 0, 0, 0, 0]),
+    Unit::si("kg/m3", [1, -3, 0, 0, 0, 0, 0, 0]),
+    Unit::si("px", [0, 0, 0, 0, 0, 0, 0, 0]),
+];
+
+/// A communication period as an exact fraction of a second, e.g. `Period::new(1, 120)`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Period {
+    /// Numerator (seconds).
+    pub num: u64,
+    /// Denominator.
+    pub den: u64,
+}
+
+impl Period {
+    /// `num/den` seconds.
+    pub const fn new(num: u64, den: u64) -> Self {
+        Period { num, den }
+    }
+    /// The period in seconds (nearest f64).
+    pub const fn seconds(&self) -> f64 {
+        self.num as f64 / self.den as f64
+    }
+}
+
+/// How the FMU advances.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Rate {
+    /// Any step size (`canHandleVariableCommunicationStepSize="true"`).
+    Continuous,
+    /// Only steps of exactly this period (`canHandleVariableCommunicationStepSize="false"`,
+    /// DefaultExperiment stepSize = period).
+    Periodic(Period),
+}
+
+/// Model-level facts for modelDescription.xml.
+#[derive(Clone, Copy, Debug)]
+pub struct ModelInfo {
+    /// `modelName`.
+    pub name: &'static str,
+    /// `description`.
+    pub description: &'static str,
+    /// Continuous or periodic.
+    pub rate: Rate,
+    /// DefaultExperiment startTime.
+    pub start_time: f64,
+    /// DefaultExperiment stopTime.
+    pub stop_time: f64,
+    /// DefaultExperiment stepSize for continuous models (periodic ones use their period).
+    pub step_hint: Option<f64>,
+    /// Units used by the table that are not in [`SI_UNITS`].
+    pub units: &'static [Unit],
+}
+
+impl ModelInfo {
+    /// A continuous-time model (variable communication step size), stop time 10 s.
+    pub const fn continuous(name: &'static str, description: &'static str) -> Self {
+        ModelInfo {
+            name,
+            description,
+            rate: Rate::Continuous,
+            start_time: 0.0,
+            stop_time: 10.0,
+            step_hint: None,
+            units: &[],
+        }
+    }
+    /// A periodic model of period `num/den` seconds, stop time 10 s.
+    pub const fn periodic(
+        name: &'static str,
+        description: &'static str,
+        num: u64,
+        den: u64,
+    ) -> Self {
+        let mut m = Self::continuous(name, description);
+        m.rate = Rate::Periodic(Period::new(num, den));
+        m
+    }
+    /// DefaultExperiment stopTime.
+    pub const fn stop_time(mut self, t: f64) -> Self {
+        self.stop_time = t;
+        self
+    }
+    /// DefaultExperiment stepSize for a continuous model.
+    pub const fn step_hint(mut self, h: f64) -> Self {
+        self.step_hint = Some(h);
+        self
+    }
+    /// Extra units beyond [`SI_UNITS`].
+    pub const fn units(mut self, units: &'static [Unit]) -> Self {
+        self.units = units;
+        self
+    }
+    /// The period in seconds, if periodic.
+    pub const fn period(&self) -> Option<f64> {
+        match self.rate {
+            Rate::Continuous => None,
+            Rate::Periodic(p) => Some(p.seconds()),
+        }
+    }
+    /// Find a unit by name among the model's and the built-in ones.
+    pub fn find_unit(&self, name: &str) -> Option<&'static Unit> {
+        self.units.iter().chain(SI_UNITS).find(|u| u.name == name)
+    }
+}
+
+/// Value references are indexed densely, so they must stay below this.
+pub const MAX_VR: u32 = 1 << 16;
+
+/// Is `name` a legal FMI 2.0 structured name (`a.b[1,2].c`, `der(x)`)?
+fn is_structured_name(name: &str) -> bool {
+    if let Some(inner) = name.strip_prefix("der(").and_then(|s| s.strip_suffix(')')) {
+        let inner = inner.split_once(',').map_or(inner, |(a, _)| a);
+        return is_structured_name(inner);
+    }
+    !name.is_empty() && name.split('.').all(is_name_part)
+}
+
+fn is_name_part(part: &str) -> bool {
+    let (ident, index) = match part.find('[') {
+        Some(i) => (&part[..i], Some(&part[i..])),
+        None => (part, None),
+    };
+    let mut chars = ident.chars();
+    let ident_ok = matches!(chars.next(), Some(c) if c.is_ascii_alphabetic() || c == '_')
+        && chars.all(|c| c.is_ascii_alphanumeric() || c == '_');
+    let index_ok = index.is_none_or(|ix| {
+        ix.strip_prefix('[')
+            .and_then(|s| s.strip_suffix(']'))
+            .is_some_and(|list| {
+                list.split(',').all(|n| {
+                    let n = n.trim();
+                    !n.is_empty() && n.bytes().all(|b| b.is_ascii_digit())
+                })
+            })
+    });
+    ident_ok && index_ok
+}
+
+/// Check a table against the FMI 2.0 rules (combinations of causality, variability and
+/// initial; start values; units; dependencies) and our own (unique names and value references).
+pub fn validate(info: &ModelInfo, vars: &[Variable]) -> Result<(), String> {
+    use Causality as C;
+    use Variability as V;
+    if let Rate::Periodic(p) = info.rate
+        && (p.num == 0 || p.den == 0)
+    {
+        return Err(format!("period {}/{} must be positive", p.num, p.den));
+    }
+    if !(info.stop_time.is_finite()
+        && info.start_time.is_finite()
+        && info.stop_time > info.start_time)
+    {
+        return Err(format!(
+            "default experiment needs finite startTime < stopTime, got {} and {}",
+            info.start_time, info.stop_time
+        ));
+    }
+    for (i, v) in vars.iter().enumerate() {
+        let n = v.name;
+        let err = |m: &str| Err(format!("variable {n} (vr {}): {m}", v.vr));
+        if !is_structured_name(n) {
+            return err("not a legal structured name");
+        }
+        if vars[..i].iter().any(|w| w.name == n) {
+            return err("duplicate name");
+        }
+        if v.vr >= MAX_VR {
+            return err(&format!(
+                "value references must be < {MAX_VR} (the kit indexes them densely)"
+            ));
+        }
+        if vars[..i].iter().any(|w| w.vr == v.vr) {
+            return err("duplicate value reference");
+        }
+        if v.ty != VarType::Real && v.variability == V::Continuous {
+            return err("only Real variables can be continuous");
+        }
+        if let Some(s) = v.start {
+            if s.ty() != v.ty {
+                return err("start value has the wrong type");
+            }
+            if let Value::Real(x) = s
+                && !x.is_finite()
+            {
+                return err("start value must be finite");
+            }
+        }
+        let var_ok = match v.causality {
+            C::Parameter | C::CalculatedParameter => matches!(v.variability, V::Fixed | V::Tunable),
+            C::Input => matches!(v.variability, V::Discrete | V::Continuous),
+            C::Output => matches!(v.variability, V::Constant | V::Discrete | V::Continuous),
+            C::Local => true,
+            C::Independent => v.variability == V::Continuous && v.ty == VarType::Real,
+        };
+        if !var_ok {
+            return err("illegal combination of causality and variability");
+        }
+        let init_ok = match (v.causality, v.initial) {
+            (C::Parameter, Some(Initial::Exact)) => true,
+            (C::CalculatedParameter, Some(Initial::Approx | Initial::Calculated)) => true,
+            (C::Input | C::Independent, None) => true,
+            (C::Output | C::Local, Some(Initial::Exact)) => true,
+            (C::Output | C::Local, Some(_)) => v.variability != V::Constant,
+            _ => false,
+        };
+        if !init_ok {
+            return err("illegal combination of causality, variability and initial");
+        }
+        let needs_start = match v.initial {
+            Some(Initial::Exact | Initial::Approx) => true,
+            Some(Initial::Calculated) => false,
+            None => v.causality == C::Input,
+        };
+        if needs_start && v.start.is_none() {
+            return err("needs a start value");
+        }
+        if !needs_start && v.start.is_some() {
+            return err("must not have a start value (initial is calculated or it is independent)");
+        }
+        if let Some(u) = v.unit {
+            if v.ty != VarType::Real {
+                return err("only Real variables can have a unit");
+            }
+            if info.find_unit(u).is_none() {
+                return Err(format!(
+                    "variable {n}: unit {u:?} is neither built in nor in ModelInfo::units"
+                ));
+            }
+        }
+        if let Some(deps) = v.dependencies {
+            if v.causality != C::Output {
+                return err("only outputs declare dependencies");
+            }
+            for d in deps {
+                if !vars.iter().any(|w| w.name == *d && w.causality == C::Input) {
+                    return Err(format!("variable {n}: dependency {d:?} is not an input"));
+                }
+            }
+        }
+    }
+    Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn structured_names() {
+        for ok in ["x", "theta[1]", "R[1,2]", "a.b[3].c", "der(x)", "_a1"] {
+            assert!(is_structured_name(ok), "{ok}");
+        }
+        for bad in ["", "1x", "x[", "x[a]", "a..b", "x y", "x[]"] {
+            assert!(!is_structured_name(bad), "{bad}");
+        }
+    }
+
+    #[test]
+    fn rejects_bad_tables() {
+        let info = ModelInfo::continuous("m", "");
+        let cases: &[(&[Variable], &str)] = &[
+            (&[Variable::real("p", 0).parameter()], "needs a start"),
+            (
+                &[Variable::real("y", 0).output().start(1.0)],
+                "must not have a start",
+            ),
+            (
+                &[Variable::integer("i", 0)
+                    .input()
+                    .start_int(0)
+                    .variability(Variability::Continuous)],
+                "continuous",
+            ),
+            (
+                &[
+                    Variable::real("a", 0).input().start(0.0),
+                    Variable::real("b", 0).input().start(0.0),
+                ],
+                "duplicate value reference",
+            ),
+            (
+                &[Variable::real("y", 0).output().depends_on(&["nope"])],
+                "not an input",
+            ),
+            (&[Variable::real("y", 0).output().unit("furlong")], "unit"),
+            (
+                &[Variable::real("p", 0)
+                    .parameter()
+                    .start(1.0)
+                    .initial(Initial::Calculated)],
+                "illegal",
+            ),
+            (&[Variable::real("p", 0).input().start(f64::NAN)], "finite"),
+        ];
+        for (vars, want) in cases {
+            let e = validate(&info, vars).unwrap_err();
+            assert!(e.contains(want), "{e} should contain {want}");
+        }
+    }
+}

@@ -1,0 +1,349 @@
+//! modelDescription.xml, the GUID and documentation/index.html, all generated from the table.
+//! The XML is FMI 2.0 and deliberately plain (no `xmlns:xsi`, no vendor attributes) so that
+//! strict readers such as the `fmi` crate's accept it.
+
+use crate::table::{
+    self, Causality, Initial, ModelInfo, Rate, Value, VarType, Variability, Variable,
+};
+use std::fmt::Write as _;
+
+/// `generationTool` attribute.
+pub const GENERATION_TOOL: &str = "delta-cosim fmu-kit";
+const GUID_PLACEHOLDER: &str = "@GUID@";
+
+/// Escape text for an XML/HTML attribute or element.
+pub fn escape(s: &str) -> String {
+    let mut out = String::with_capacity(s.len());
+    for c in s.chars() {
+        match c {
+            '&' => out.push_str("&amp;"),
+            '<' => out.push_str("&lt;"),
+            '>' => out.push_str("&gt;"),
+            '"' => out.push_str("&quot;"),
+            '\'' => out.push_str("&apos;"),
+            c => out.push(c),
+        }
+    }
+    out
+}
+
+/// Shortest text that reads back as exactly `x` (Rust's `{:?}` is round-trip exact).
+pub fn real_text(x: f64) -> String {
+    format!("{x:?}")
+}
+
+fn value_text(v: Value) -> String {
+    match v {
+        Value::Real(x) => real_text(x),
+        Value::Integer(i) => i.to_string(),
+        Value::Boolean(b) => b.to_string(),
+    }
+}
+
+fn causality_text(c: Causality) -> &'static str {
+    match c {
+        Causality::Parameter => "parameter",
+        Causality::CalculatedParameter => "calculatedParameter",
+        Causality::Input => "input",
+        Causality::Output => "output",
+        Causality::Local => "local",
+        Causality::Independent => "independent",
+    }
+}
+
+fn variability_text(v: Variability) -> &'static str {
+    match v {
+        Variability::Constant => "constant",
+        Variability::Fixed => "fixed",
+        Variability::Tunable => "tunable",
+        Variability::Discrete => "discrete",
+        Variability::Continuous => "continuous",
+    }
+}
+
+fn initial_text(i: Initial) -> &'static str {
+    match i {
+        Initial::Exact => "exact",
+        Initial::Approx => "approx",
+        Initial::Calculated => "calculated",
+    }
+}
+
+fn type_text(t: VarType) -> &'static str {
+    match t {
+        VarType::Real => "Real",
+        VarType::Integer => "Integer",
+        VarType::Boolean => "Boolean",
+    }
+}
+
+/// FNV-1a, 64 bit, from a chosen offset basis.
+fn fnv1a(bytes: &[u8], basis: u64) -> u64 {
+    bytes.iter().fold(basis, |h, &b| {
+        (h ^ b as u64).wrapping_mul(0x0000_0100_0000_01b3)
+    })
+}
+
+/// `{8-4-4-4-12}` hex from two FNV-1a hashes of `text`.
+fn guid_of(text: &str) -> String {
+    let a = fnv1a(text.as_bytes(), 0xcbf2_9ce4_8422_2325);
+    let b = fnv1a(text.as_bytes(), 0x6c62_272e_07bb_0142);
+    format!(
+        "{{{:08x}-{:04x}-{:04x}-{:04x}-{:012x}}}",
+        a >> 32,
+        (a >> 16) & 0xffff,
+        a & 0xffff,
+        b >> 48,
+        b & 0xffff_ffff_ffff
+    )
+}
+
+/// The XML without its GUID (which is the hash of exactly this text).
+fn render(model_identifier: &str, info: &ModelInfo, vars: &[Variable]) -> Result<String, String> {
+    table::validate(info, vars)?;
+    let mut x = String::new();
+    let w = &mut x;
+    // `write!` to a String cannot fail.
+    let _ = writeln!(w, r#"<?xml version="1.0" encoding="UTF-8"?>"#);
+    let _ = writeln!(
+        w,
+        r#"<fmiModelDescription fmiVersion="2.0" modelName="{}" guid="{GUID_PLACEHOLDER}" description="{}" generationTool="{GENERATION_TOOL}" variableNamingConvention="structured" numberOfEventIndicators="0">"#,
+        escape(info.name),
+        escape(info.description)
+    );
+    let variable_step = matches!(info.rate, Rate::Continuous);
+    let _ = writeln!(
+        w,
+        r#"  <CoSimulation modelIdentifier="{}" canHandleVariableCommunicationStepSize="{variable_step}" canGetAndSetFMUstate="true" canSerializeFMUstate="true" canNotUseMemoryManagementFunctions="true"/>"#,
+        escape(model_identifier)
+    );
+
+    // Units actually used, in first-use order.
+    let mut used: Vec<&str> = Vec::new();
+    for u in vars.iter().filter_map(|v| v.unit) {
+        if !used.contains(&u) {
+            used.push(u);
+        }
+    }
+    if !used.is_empty() {
+        let _ = writeln!(w, "  <UnitDefinitions>");
+        for name in used {
+            let unit = info
+                .find_unit(name)
+                .ok_or_else(|| format!("unit {name:?} is not declared"))?;
+            let mut base = String::new();
+            for (exp, b) in unit.exponents.iter().zip(table::BASE_UNITS) {
+                if *exp != 0 {
+                    let _ = write!(base, r#" {b}="{exp}""#);
+                }
+            }
+            if unit.factor != 1.0 {
+                let _ = write!(base, r#" factor="{}""#, real_text(unit.factor));
+            }
+            if unit.offset != 0.0 {
+                let _ = write!(base, r#" offset="{}""#, real_text(unit.offset));
+            }
+            if base.is_empty() {
+                let _ = writeln!(w, r#"    <Unit name="{}"/>"#, escape(name));
+            } else {
+                let _ = writeln!(
+                    w,
+                    r#"    <Unit name="{}"><BaseUnit{base}/></Unit>"#,
+                    escape(name)
+                );
+            }
+        }
+        let _ = writeln!(w, "  </UnitDefinitions>");
+    }
+
+    let _ = writeln!(w, "  <LogCategories>");
+    for (name, desc) in crate::log::CATEGORIES {
+        let _ = writeln!(
+            w,
+            r#"    <Category name="{name}" description="{}"/>"#,
+            escape(desc)
+        );
+    }
+    let _ = writeln!(w, "  </LogCategories>");
+
+    let step = match info.rate {
+        Rate::Periodic(p) => Some(p.seconds()),
+        Rate::Continuous => info.step_hint,
+    };
+    let step = step
+        .map(|h| format!(r#" stepSize="{}""#, real_text(h)))
+        .unwrap_or_default();
+    let _ = writeln!(
+        w,
+        r#"  <DefaultExperiment startTime="{}" stopTime="{}"{step}/>"#,
+        real_text(info.start_time),
+        real_text(info.stop_time)
+    );
+    if let Rate::Periodic(p) = info.rate {
+        let _ = writeln!(
+            w,
+            r#"  <VendorAnnotations><Tool name="delta-cosim"><Rate period="{}/{}" seconds="{}"/></Tool></VendorAnnotations>"#,
+            p.num,
+            p.den,
+            real_text(p.seconds())
+        );
+    }
+
+    let _ = writeln!(w, "  <ModelVariables>");
+    for (i, v) in vars.iter().enumerate() {
+        let _ = write!(
+            w,
+            r#"    <ScalarVariable name="{}" valueReference="{}""#,
+            escape(v.name),
+            v.vr
+        );
+        if !v.description.is_empty() {
+            let _ = write!(w, r#" description="{}""#, escape(v.description));
+        }
+        let _ = write!(
+            w,
+            r#" causality="{}" variability="{}""#,
+            causality_text(v.causality),
+            variability_text(v.variability)
+        );
+        if let Some(init) = v.initial {
+            let _ = write!(w, r#" initial="{}""#, initial_text(init));
+        }
+        let _ = write!(w, "> <!-- index {} -->\n      <{}", i + 1, type_text(v.ty));
+        if let Some(s) = v.start {
+            let _ = write!(w, r#" start="{}""#, value_text(s));
+        }
+        if let Some(u) = v.unit {
+            let _ = write!(w, r#" unit="{}""#, escape(u));
+        }
+        let _ = writeln!(w, "/>\n    </ScalarVariable>");
+    }
+    let _ = writeln!(w, "  </ModelVariables>");
+
+    let index_of = |name: &str| vars.iter().position(|v| v.name == name).map(|i| i + 1);
+    let _ = writeln!(w, "  <ModelStructure>");
+    let outputs: Vec<_> = vars
+        .iter()
+        .enumerate()
+        .filter(|(_, v)| v.causality == Causality::Output)
+        .collect();
+    if !outputs.is_empty() {
+        let _ = writeln!(w, "    <Outputs>");
+        for (i, v) in outputs {
+            let deps = match v.dependencies {
+                None => String::new(),
+                Some(names) => {
+                    let mut idx: Vec<usize> = names.iter().filter_map(|n| index_of(n)).collect();
+                    idx.sort_unstable();
+                    idx.dedup();
+                    let list: Vec<String> = idx.iter().map(|i| i.to_string()).collect();
+                    format!(r#" dependencies="{}""#, list.join(" "))
+                }
+            };
+            let _ = writeln!(w, r#"      <Unknown index="{}"{deps}/>"#, i + 1);
+        }
+        let _ = writeln!(w, "    </Outputs>");
+    }
+    let initial_unknowns: Vec<usize> = vars
+        .iter()
+        .enumerate()
+        .filter(|(_, v)| is_initial_unknown(v))
+        .map(|(i, _)| i + 1)
+        .collect();
+    if !initial_unknowns.is_empty() {
+        let _ = writeln!(w, "    <InitialUnknowns>");
+        for i in initial_unknowns {
+            let _ = writeln!(w, r#"      <Unknown index="{i}"/>"#);
+        }
+        let _ = writeln!(w, "    </InitialUnknowns>");
+    }
+    let _ = writeln!(w, "  </ModelStructure>");
+    let _ = writeln!(w, "</fmiModelDescription>");
+    Ok(x)
+}
+
+/// FMI 2.0 §2.2.8: outputs with initial approx/calculated and every calculated parameter.
+fn is_initial_unknown(v: &Variable) -> bool {
+    match v.causality {
+        Causality::Output => matches!(v.initial, Some(Initial::Approx | Initial::Calculated)),
+        Causality::CalculatedParameter => true,
+        _ => false,
+    }
+}
+
+/// The GUID: a stable hash of the rendered table (any change to a variable changes it).
+pub fn guid(model_identifier: &str, info: &ModelInfo, vars: &[Variable]) -> Result<String, String> {
+    render(model_identifier, info, vars).map(|x| guid_of(&x))
+}
+
+/// The complete modelDescription.xml.
+pub fn model_description(
+    model_identifier: &str,
+    info: &ModelInfo,
+    vars: &[Variable],
+) -> Result<String, String> {
+    let x = render(model_identifier, info, vars)?;
+    let g = guid_of(&x);
+    Ok(x.replacen(GUID_PLACEHOLDER, &g, 1))
+}
+
+/// documentation/index.html: a self-contained page with the description and every variable.
+pub fn documentation_html(
+    model_identifier: &str,
+    info: &ModelInfo,
+    vars: &[Variable],
+) -> Result<String, String> {
+    let g = guid(model_identifier, info, vars)?;
+    let rate = match info.rate {
+        Rate::Continuous => "continuous (variable communication step size)".to_owned(),
+        Rate::Periodic(p) => format!(
+            "periodic, period {}/{} s = {} s",
+            p.num,
+            p.den,
+            real_text(p.seconds())
+        ),
+    };
+    let mut h = String::new();
+    let _ = writeln!(
+        h,
+        "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<title>{name}</title>\n\
+         <style>body{{font-family:sans-serif;margin:2em}}table{{border-collapse:collapse}}\
+         td,th{{border:1px solid #999;padding:0.2em 0.5em;text-align:left}}th{{background:#eee}}</style>\n\
+         </head>\n<body>\n<h1>{name}</h1>\n<p>{desc}</p>\n<ul>\n<li>FMI 2.0 Co-Simulation, modelIdentifier <code>{id}</code></li>\n\
+         <li>GUID <code>{g}</code></li>\n<li>Rate: {rate}</li>\n<li>Default experiment: {t0} s to {t1} s</li>\n\
+         <li>Generated by {GENERATION_TOOL}</li>\n</ul>",
+        name = escape(info.name),
+        desc = escape(info.description),
+        id = escape(model_identifier),
+        t0 = real_text(info.start_time),
+        t1 = real_text(info.stop_time),
+    );
+    let _ = writeln!(
+        h,
+        "<h2>Variables</h2>\n<table>\n<tr><th>name</th><th>vr</th><th>causality</th><th>variability</th>\
+         <th>type</th><th>unit</th><th>start</th><th>depends on</th><th>description</th></tr>"
+    );
+    for v in vars {
+        let deps = match (v.causality, v.dependencies) {
+            (Causality::Output, None) => "all inputs (not declared)".to_owned(),
+            (Causality::Output, Some([])) => "none (no direct feedthrough)".to_owned(),
+            (_, Some(d)) => d.join(", "),
+            (_, None) => String::new(),
+        };
+        let _ = writeln!(
+            h,
+            "<tr><td><code>{}</code></td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td></tr>",
+            escape(v.name),
+            v.vr,
+            causality_text(v.causality),
+            variability_text(v.variability),
+            type_text(v.ty),
+            escape(v.unit.unwrap_or("")),
+            v.start.map(value_text).unwrap_or_default(),
+            escape(&deps),
+            escape(v.description)
+        );
+    }
+    let _ = writeln!(h, "</table>\n</body>\n</html>");
+    Ok(h)
+}

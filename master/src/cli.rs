@@ -1,0 +1,499 @@
+//! The `mrsim` command line: parse, call the library, report. Exit codes: 0 done, 1 the
+//! simulation failed, 2 bad input. Every error is one line `mrsim: error: ...`.
+
+use std::ffi::OsString;
+use std::fmt::Write as _;
+use std::io::IsTerminal;
+use std::path::{Path, PathBuf};
+use std::process::ExitCode;
+
+use clap::{Parser, Subcommand, ValueEnum};
+
+use crate::load::{self, ParamOverride};
+use crate::plot;
+use crate::rational::Rational;
+use crate::recorder::{CsvRecorder, MemoryRecorder, Recorder, Tee, select_signals};
+use crate::runner::{RunOptions, Runner};
+use crate::schedule::{Algorithm, Schedule};
+use crate::system::{Port, Rate, System};
+
+/// Stop time when neither the file nor `--stop` gives one, s (as FMPy).
+const DEFAULT_STOP: i64 = 1;
+/// Output points when nothing is periodic and no `--output-interval` is given.
+const DEFAULT_POINTS: i64 = 500;
+/// Events listed by `mrsim info` at most.
+const INFO_EVENTS: usize = 200;
+
+/// mrsim: exact multi-rate co-simulation of FMI 2.0 FMUs.
+#[derive(Debug, Parser)]
+#[command(name = "mrsim", version, about)]
+struct Cli {
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Debug, Subcommand)]
+enum Command {
+    /// Simulate a system (.ssd, .ssp) or a single FMU and write the results as CSV.
+    Run(RunArgs),
+    /// Print components, variables, rates, tick, hyperperiod and one hyperperiod's schedule.
+    Info(FileArgs),
+    /// Load the file and build its schedule (wiring, rates, algebraic loops), then stop.
+    Validate(FileArgs),
+}
+
+#[derive(Debug, clap::Args)]
+struct FileArgs {
+    /// SYSTEM.ssd, SYSTEM.ssp or MODEL.fmu.
+    file: PathBuf,
+    /// Stop time, s (exact: 10, 0.5, 1/3). Default: the file's, else 1 s.
+    #[arg(long, value_parser = parse_rational)]
+    stop: Option<Rational>,
+    /// Output interval, s. Default: the shortest period, else (stop - start)/500.
+    #[arg(long, value_parser = parse_rational)]
+    output_interval: Option<Rational>,
+    /// Parameter override `comp.var=value` (repeatable; wins over the file's bindings).
+    #[arg(long = "param", value_name = "COMP.VAR=VALUE")]
+    params: Vec<String>,
+}
+
+#[derive(Debug, clap::Args)]
+struct RunArgs {
+    #[command(flatten)]
+    file: FileArgs,
+    /// Results CSV (`time,comp.var,...`).
+    #[arg(long, default_value = "results.csv")]
+    out: PathBuf,
+    /// Also write a PNG plot of the recorded signals.
+    #[arg(long)]
+    plot: Option<PathBuf>,
+    /// Signals to record, comma-separated names or globs (`camera.*,delta.theta[*]`).
+    /// Default: every output.
+    #[arg(long)]
+    signals: Option<String>,
+    /// Co-simulation algorithm.
+    #[arg(long, value_enum, default_value_t = AlgorithmArg::SampleHold)]
+    algorithm: AlgorithmArg,
+    /// Do not run ahead of wall-clock time.
+    #[arg(long)]
+    realtime: bool,
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+enum AlgorithmArg {
+    /// Exact multi-rate sample-and-hold, feedthrough resolved within each instant.
+    SampleHold,
+    /// libcosim-like: all outputs, all inputs, all steps; one step of delay per feedthrough.
+    Jacobi,
+}
+
+fn parse_rational(s: &str) -> Result<Rational, String> {
+    Rational::parse(s).map_err(|e| e.to_string())
+}
+
+/// A failure: its exit code and its one-line message.
+struct Failure {
+    code: u8,
+    message: String,
+}
+
+fn bad_input(message: impl Into<String>) -> Failure {
+    Failure {
+        code: 2,
+        message: message.into(),
+    }
+}
+
+/// Runs the command line `args` (including the program name) and returns the exit code.
+pub fn main_with_args(args: impl IntoIterator<Item = OsString>) -> ExitCode {
+    let cli = match Cli::try_parse_from(args) {
+        Ok(cli) => cli,
+        Err(e) if !e.use_stderr() => {
+            // --help, --version.
+            let _ = e.print();
+            return ExitCode::SUCCESS;
+        }
+        Err(e) => {
+            let text = e.to_string();
+            let first = text.lines().next().unwrap_or("bad arguments");
+            let first = first.strip_prefix("error: ").unwrap_or(first);
+            eprintln!("mrsim: error: {first} (see `mrsim --help`)");
+            return ExitCode::from(2);
+        }
+    };
+    let result = match cli.command {
+        Command::Run(args) => run(&args),
+        Command::Info(args) => info(&args),
+        Command::Validate(args) => validate(&args),
+    };
+    match result {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(f) => {
+            eprintln!("mrsim: error: {}", f.message.replace('\n', " "));
+            ExitCode::from(f.code)
+        }
+    }
+}
+
+/// The process's command line.
+pub fn main() -> ExitCode {
+    main_with_args(std::env::args_os())
+}
+
+/// Splits `a.x,b.R[1,2]` at commas outside brackets.
+fn split_signals(s: &str) -> Vec<String> {
+    let mut out = Vec::new();
+    let (mut depth, mut cur) = (0i32, String::new());
+    for ch in s.chars() {
+        match ch {
+            '[' => depth += 1,
+            ']' => depth -= 1,
+            ',' if depth <= 0 => {
+                out.push(std::mem::take(&mut cur));
+                continue;
+            }
+            _ => {}
+        }
+        cur.push(ch);
+    }
+    out.push(cur);
+    out.into_iter()
+        .map(|s| s.trim().to_string())
+        .filter(|s| !s.is_empty())
+        .collect()
+}
+
+fn overrides(params: &[String]) -> Result<Vec<ParamOverride>, Failure> {
+    params
+        .iter()
+        .map(|p| {
+            p.parse::<ParamOverride>()
+                .map_err(|e| bad_input(format!("--param `{p}`: {e}")))
+        })
+        .collect()
+}
+
+/// Stop, output interval and schedule for a loaded system; prints the schedule's warnings.
+fn plan(
+    file: &Path,
+    system: &System,
+    args: &FileArgs,
+    algorithm: Algorithm,
+) -> Result<Schedule, Failure> {
+    let stop = args
+        .stop
+        .or(system.stop_time)
+        .unwrap_or(Rational::integer(DEFAULT_STOP));
+    let interval = match args.output_interval {
+        Some(i) => i,
+        None => default_interval(system, stop)
+            .ok_or_else(|| bad_input(format!("{}: give --output-interval", file.display())))?,
+    };
+    let schedule = Schedule::new(system, interval, stop, algorithm)
+        .map_err(|e| bad_input(format!("{}: {e}", file.display())))?;
+    for w in &schedule.warnings {
+        eprintln!("mrsim: warning: {}: {w}", file.display());
+    }
+    Ok(schedule)
+}
+
+/// The shortest period, else (stop - start)/500 (`None` on overflow or a bad stop).
+fn default_interval(system: &System, stop: Rational) -> Option<Rational> {
+    let shortest = system
+        .components
+        .iter()
+        .filter_map(|c| match c.rate {
+            Rate::Periodic(p) if p.num() > 0 => Some(p),
+            _ => None,
+        })
+        .min_by(|a, b| {
+            (a.num() as i128 * b.den() as i128).cmp(&(b.num() as i128 * a.den() as i128))
+        });
+    if shortest.is_some() {
+        return shortest;
+    }
+    let start = system.start_time;
+    let num = stop.num() as i128 * start.den() as i128 - start.num() as i128 * stop.den() as i128;
+    let den = stop.den() as i128 * start.den() as i128 * DEFAULT_POINTS as i128;
+    if num <= 0 {
+        // Let the schedule report the stop before the start.
+        return Some(Rational::integer(1));
+    }
+    let g = gcd(num, den);
+    Rational::new(i64::try_from(num / g).ok()?, i64::try_from(den / g).ok()?).ok()
+}
+
+fn gcd(mut a: i128, mut b: i128) -> i128 {
+    while b != 0 {
+        (a, b) = (b, a % b);
+    }
+    a.abs().max(1)
+}
+
+fn run(args: &RunArgs) -> Result<(), Failure> {
+    let file = &args.file.file;
+    let loaded =
+        load::load(file, &overrides(&args.file.params)?).map_err(|e| bad_input(e.to_string()))?;
+    let algorithm = match args.algorithm {
+        AlgorithmArg::SampleHold => Algorithm::SampleHold,
+        AlgorithmArg::Jacobi => Algorithm::Jacobi,
+    };
+    warn_all(&loaded.warnings);
+    let system = &loaded.system;
+    let schedule = plan(file, system, &args.file, algorithm)?;
+    let patterns = args
+        .signals
+        .as_deref()
+        .map(split_signals)
+        .unwrap_or_default();
+    let signals = select_signals(system, &patterns)
+        .map_err(|e| bad_input(format!("{}: {e}", file.display())))?;
+    let mut csv = CsvRecorder::create(&args.out).map_err(|e| bad_input(e.to_string()))?;
+    let mut memory = MemoryRecorder::default();
+    let recorder: &mut dyn Recorder = &mut csv;
+    let mut tee;
+    let recorder = if args.plot.is_some() {
+        tee = Tee(recorder, &mut memory);
+        &mut tee as &mut dyn Recorder
+    } else {
+        recorder
+    };
+
+    let bar = std::io::stderr().is_terminal().then(|| {
+        let bar = indicatif::ProgressBar::new(1000);
+        if let Ok(style) = indicatif::ProgressStyle::with_template(
+            "{bar:40} {percent:>3}% t = {msg} s, {elapsed} elapsed, {eta} left",
+        ) {
+            bar.set_style(style);
+        }
+        bar
+    });
+    let mut progress = |t: f64, done: f64| {
+        if let Some(bar) = &bar {
+            bar.set_position((done * 1000.0) as u64);
+            bar.set_message(format!("{t:.3}"));
+        }
+    };
+    let options = RunOptions {
+        realtime: args.realtime,
+        progress: Some(&mut progress),
+    };
+    let mut units = loaded.units;
+    let result = Runner::new(system, &schedule, &signals).run(&mut units, recorder, options);
+    if let Some(bar) = &bar {
+        bar.finish_and_clear();
+    }
+    if let Err(e) = result {
+        // Unit, recorder and setup failures all mean the simulation did not complete.
+        return Err(Failure {
+            code: 1,
+            message: format!(
+                "{}: simulation failed: {e} (results so far are in `{}`)",
+                file.display(),
+                args.out.display()
+            ),
+        });
+    }
+    if let Some(png) = &args.plot {
+        plot::plot(png, &memory).map_err(|e| Failure {
+            code: 1,
+            message: e.to_string(),
+        })?;
+    }
+    Ok(())
+}
+
+fn warn_all(warnings: &[String]) {
+    for w in warnings {
+        eprintln!("mrsim: warning: {w}");
+    }
+}
+
+fn port_list(ports: &[Port]) -> String {
+    let mut s = String::new();
+    for (i, p) in ports.iter().enumerate() {
+        if i > 0 {
+            s.push_str(", ");
+        }
+        s.push_str(&p.name);
+        if let Some(u) = &p.unit {
+            let _ = write!(s, " [{u}]");
+        }
+    }
+    if s.is_empty() {
+        s.push('-');
+    }
+    s
+}
+
+fn seconds(r: Rational) -> String {
+    if r.den() == 1 {
+        format!("{r} s")
+    } else {
+        format!("{r} s = {} s", r.to_f64())
+    }
+}
+
+fn info(args: &FileArgs) -> Result<(), Failure> {
+    let file = &args.file;
+    let loaded =
+        load::validate(file, &overrides(&args.params)?).map_err(|e| bad_input(e.to_string()))?;
+    warn_all(&loaded.warnings);
+    let system = &loaded.system;
+    let schedule = plan(file, system, args, Algorithm::SampleHold)?;
+    let mut out = String::new();
+    let _ = writeln!(out, "system `{}` ({})", system.name, file.display());
+    let _ = writeln!(
+        out,
+        "start {}, stop {}, output interval {}",
+        seconds(schedule.start),
+        seconds(schedule.stop),
+        seconds(schedule.output_interval)
+    );
+    let _ = writeln!(out, "components:");
+    for (i, c) in system.components.iter().enumerate() {
+        let rate = match c.rate {
+            Rate::Continuous => "continuous".to_string(),
+            Rate::Periodic(p) => format!("periodic, period {}", seconds(p)),
+        };
+        let (fmu, from) = loaded.components.get(i).map_or((String::new(), ""), |ci| {
+            (ci.fmu.path.display().to_string(), ci.rate_source)
+        });
+        let _ = writeln!(out, "  {}: {rate} (from {from}; {fmu})", c.name);
+        let _ = writeln!(out, "    inputs:  {}", port_list(&c.inputs));
+        let _ = writeln!(out, "    outputs: {}", port_list(&c.outputs));
+        let params: Vec<Port> = c.parameters.iter().map(|(p, _)| p.clone()).collect();
+        if !params.is_empty() {
+            let _ = writeln!(out, "    parameters set: {}", port_list(&params));
+        }
+    }
+    let _ = writeln!(out, "connections:");
+    for conn in &system.connections {
+        let (a, b) = (
+            &system.components[conn.from.0],
+            &system.components[conn.to.0],
+        );
+        let _ = writeln!(
+            out,
+            "  {}.{} -> {}.{}",
+            a.name, a.outputs[conn.from.1].name, b.name, b.inputs[conn.to.1].name
+        );
+    }
+    let _ = writeln!(out, "tick: {}", seconds(schedule.tick));
+    match schedule.hyperperiod {
+        Some(h) => {
+            let _ = writeln!(out, "hyperperiod: {}", seconds(h));
+        }
+        None => {
+            let _ = writeln!(out, "hyperperiod: none (no periodic component)");
+        }
+    }
+    let order: Vec<&str> = schedule
+        .order
+        .iter()
+        .map(|&c| system.components[c].name.as_str())
+        .collect();
+    let _ = writeln!(out, "visit order: {}", order.join(", "));
+    let events = schedule.events(INFO_EVENTS);
+    let _ = writeln!(
+        out,
+        "schedule of one hyperperiod ({} events{}): time [s] (tick): components stepping, in visit order",
+        events.len(),
+        if events.len() >= INFO_EVENTS {
+            ", first ones only"
+        } else {
+            ""
+        }
+    );
+    for (k, who) in &events {
+        let names: Vec<&str> = who
+            .iter()
+            .map(|&c| system.components[c].name.as_str())
+            .collect();
+        let rec = if schedule.is_output(*k) {
+            " (recorded)"
+        } else {
+            ""
+        };
+        let _ = writeln!(
+            out,
+            "  {} ({k}): {}{rec}",
+            schedule.time(*k),
+            if names.is_empty() {
+                "-".to_string()
+            } else {
+                names.join(", ")
+            }
+        );
+    }
+    print!("{out}");
+    Ok(())
+}
+
+fn validate(args: &FileArgs) -> Result<(), Failure> {
+    let file = &args.file;
+    let loaded =
+        load::validate(file, &overrides(&args.params)?).map_err(|e| bad_input(e.to_string()))?;
+    warn_all(&loaded.warnings);
+    let system = &loaded.system;
+    let schedule = plan(file, system, args, Algorithm::SampleHold)?;
+    println!(
+        "{}: ok: {} components, {} connections, tick {} s",
+        file.display(),
+        system.components.len(),
+        system.connections.len(),
+        schedule.tick
+    );
+    Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn signals_split_outside_brackets() {
+        assert_eq!(
+            split_signals("a.x, rb.R[1,2],camera.*,"),
+            ["a.x", "rb.R[1,2]", "camera.*"]
+        );
+    }
+
+    #[test]
+    fn default_interval_is_the_shortest_period_or_a_500th() {
+        let mut sys = System {
+            name: "s".into(),
+            components: vec![],
+            connections: vec![],
+            start_time: Rational::integer(0),
+            stop_time: None,
+        };
+        assert_eq!(
+            default_interval(&sys, Rational::integer(10)),
+            Rational::new(1, 50).ok()
+        );
+        sys.components.push(crate::system::Component {
+            name: "c".into(),
+            rate: Rate::Periodic(Rational::new(1, 120).unwrap()),
+            inputs: vec![],
+            outputs: vec![],
+            output_dependencies: vec![],
+            parameters: vec![],
+        });
+        let mut fast = sys.components[0].clone();
+        fast.rate = Rate::Periodic(Rational::new(1, 2000).unwrap());
+        sys.components.push(fast);
+        assert_eq!(
+            default_interval(&sys, Rational::integer(10)),
+            Rational::new(1, 2000).ok()
+        );
+    }
+
+    #[test]
+    fn usage_errors_exit_2() {
+        let code = main_with_args(["mrsim", "run"].map(OsString::from));
+        assert_eq!(code, ExitCode::from(2));
+        let code = main_with_args(["mrsim", "--version"].map(OsString::from));
+        assert_eq!(code, ExitCode::SUCCESS);
+    }
+}

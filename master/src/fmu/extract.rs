@@ -1,0 +1,178 @@
+//! mrsim's own zip extraction (fmi-notes.md §1 "Extraction"): the zip crate alone keeps relative
+//! symlinks that point outside, strips a leading `/` silently and has no size or count limit.
+//!
+//! Every entry name is checked before anything is written; sizes are counted while streaming, so
+//! a header that lies about the uncompressed size does not help a zip bomb.
+
+use std::fs::{self, File, OpenOptions};
+use std::io::{self, Read};
+use std::path::{Component, Path, PathBuf};
+
+use tempfile::TempDir;
+
+use crate::load::LoadError;
+
+/// What an archive may contain.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Limits {
+    /// Total uncompressed bytes over all entries.
+    pub max_total_bytes: u64,
+    /// Number of entries (files and folders).
+    pub max_entries: usize,
+}
+
+impl Default for Limits {
+    fn default() -> Self {
+        Self {
+            max_total_bytes: 1 << 30,
+            max_entries: 10_000,
+        }
+    }
+}
+
+/// Extracts `archive` into a new temporary folder (`$TMPDIR/mrsim-XXXXXX`), removed when the
+/// returned [`TempDir`] is dropped (and on every error path here).
+pub fn extract(archive: &Path, limits: &Limits) -> Result<TempDir, LoadError> {
+    let io_err = |source| LoadError::Io {
+        path: archive.to_path_buf(),
+        source,
+    };
+    let file = File::open(archive).map_err(io_err)?;
+    let mut zip = zip::ZipArchive::new(file).map_err(|e| LoadError::Zip {
+        archive: archive.to_path_buf(),
+        entry: None,
+        message: e.to_string(),
+    })?;
+    if zip.len() > limits.max_entries {
+        return Err(LoadError::ArchiveLimit {
+            archive: archive.to_path_buf(),
+            message: format!(
+                "{} entries, more than the limit of {}",
+                zip.len(),
+                limits.max_entries
+            ),
+        });
+    }
+    let dir = tempfile::Builder::new()
+        .prefix("mrsim-")
+        .tempdir()
+        .map_err(io_err)?;
+    let mut remaining = limits.max_total_bytes;
+    for i in 0..zip.len() {
+        let mut entry = zip.by_index(i).map_err(|e| LoadError::Zip {
+            archive: archive.to_path_buf(),
+            entry: Some(format!("#{i}")),
+            message: e.to_string(),
+        })?;
+        let name = entry.name().to_string();
+        let refuse = |reason: &str| LoadError::UnsafeEntry {
+            archive: archive.to_path_buf(),
+            entry: name.clone(),
+            reason: reason.to_string(),
+        };
+        if entry.is_symlink() {
+            return Err(refuse("symbolic links are not extracted"));
+        }
+        let rel = safe_relative_path(&name).map_err(&refuse)?;
+        let Some(rel) = rel else { continue }; // "./" or similar: nothing to create
+        let target = dir.path().join(&rel);
+        let write_err = |source: io::Error| LoadError::Io {
+            path: target.clone(),
+            source,
+        };
+        if entry.is_dir() {
+            fs::create_dir_all(&target).map_err(write_err)?;
+            continue;
+        }
+        if let Some(parent) = target.parent() {
+            fs::create_dir_all(parent).map_err(write_err)?;
+        }
+        let mut out = OpenOptions::new()
+            .write(true)
+            .create_new(true)
+            .open(&target)
+            .map_err(|e| {
+                if e.kind() == io::ErrorKind::AlreadyExists {
+                    refuse("duplicate entry (or a file and a folder of the same name)")
+                } else {
+                    write_err(e)
+                }
+            })?;
+        // Read one byte past the budget: reaching it means the entry is too large.
+        let copied = io::copy(&mut (&mut entry).take(remaining + 1), &mut out).map_err(|e| {
+            LoadError::Zip {
+                archive: archive.to_path_buf(),
+                entry: Some(name.clone()),
+                message: e.to_string(),
+            }
+        })?;
+        if copied > remaining {
+            return Err(LoadError::ArchiveLimit {
+                archive: archive.to_path_buf(),
+                message: format!(
+                    "entry `{name}` takes the uncompressed total over the limit of {} bytes",
+                    limits.max_total_bytes
+                ),
+            });
+        }
+        remaining -= copied;
+    }
+    Ok(dir)
+}
+
+/// The entry name as a path inside the folder, or why it is refused. `Ok(None)`: the name
+/// denotes the folder itself. Backslashes count as separators (archives made on Windows).
+pub(crate) fn safe_relative_path(name: &str) -> Result<Option<PathBuf>, &'static str> {
+    if name.contains('\0') {
+        return Err("the name contains a NUL byte");
+    }
+    if name.starts_with('/') || name.starts_with('\\') {
+        return Err("absolute path");
+    }
+    let mut out = PathBuf::new();
+    for part in name.split(['/', '\\']) {
+        match part {
+            "" | "." => {}
+            ".." => return Err("the path leaves the extraction folder (`..`)"),
+            p if p.contains(':') => return Err("drive letter or `:` in a path component"),
+            p => {
+                // Anything the platform would not read as one plain name (e.g. a prefix).
+                let mut comps = Path::new(p).components();
+                match (comps.next(), comps.next()) {
+                    (Some(Component::Normal(_)), None) => out.push(p),
+                    _ => return Err("not a plain relative path"),
+                }
+            }
+        }
+    }
+    Ok(if out.as_os_str().is_empty() {
+        None
+    } else {
+        Some(out)
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::safe_relative_path;
+
+    #[test]
+    fn names() {
+        assert!(safe_relative_path("../x").is_err());
+        assert!(safe_relative_path("resources/../../x").is_err());
+        assert!(safe_relative_path("resources/..").is_err());
+        assert!(safe_relative_path("/etc/passwd").is_err());
+        assert!(safe_relative_path("\\x").is_err());
+        assert!(safe_relative_path("C:/x").is_err());
+        assert!(safe_relative_path("a\\..\\..\\x").is_err());
+        assert_eq!(
+            safe_relative_path("binaries/linux64/a.so").unwrap(),
+            Some("binaries/linux64/a.so".into())
+        );
+        assert_eq!(safe_relative_path("./").unwrap(), None);
+        assert_eq!(
+            safe_relative_path("resources\\a.txt").unwrap(),
+            Some("resources/a.txt".into())
+        );
+    }
+}

@@ -1,0 +1,179 @@
+//! FMU import: safe extraction, a tolerant modelDescription reader, the binary through
+//! fmi-sys's `Fmi2Binding`, mrsim's own logger, and [`FmuUnit`], the [`crate::unit::Unit`] over
+//! a real FMI 2.0 Co-Simulation instance.
+//!
+//! One [`Fmu`] per distinct .fmu file (one extraction folder, one loaded library), shared by
+//! `Arc` between the components that instantiate it; so the folder and the library outlive
+//! every instance whatever order the caller drops things in.
+
+pub mod binding;
+pub mod extract;
+pub mod model_description;
+
+use std::path::{Path, PathBuf};
+
+use tempfile::TempDir;
+
+pub use binding::FmuUnit;
+pub use extract::Limits;
+pub use model_description::ModelDescription;
+
+use crate::load::LoadError;
+use binding::Library;
+
+/// `binaries/<platform>` folder and library extension of the running platform (FMI 2.0 §2.4).
+pub const PLATFORM: (&str, &str) = if cfg!(all(target_os = "linux", target_arch = "x86_64")) {
+    ("linux64", "so")
+} else if cfg!(all(target_os = "linux", target_arch = "x86")) {
+    ("linux32", "so")
+} else if cfg!(target_os = "linux") {
+    ("aarch64-linux", "so")
+} else if cfg!(target_os = "macos") {
+    ("darwin64", "dylib")
+} else if cfg!(all(target_os = "windows", target_arch = "x86_64")) {
+    ("win64", "dll")
+} else if cfg!(target_os = "windows") {
+    ("win32", "dll")
+} else {
+    ("linux64", "so")
+};
+
+/// One extracted FMU: its model description, its folder and (once loaded) its library.
+pub struct Fmu {
+    // Field order is drop order: the library is unloaded before its folder is removed.
+    library: Option<Library>,
+    /// The .fmu file.
+    pub path: PathBuf,
+    /// Its model description.
+    pub model: ModelDescription,
+    dir: TempDir,
+}
+
+impl std::fmt::Debug for Fmu {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("Fmu")
+            .field("path", &self.path)
+            .field("dir", &self.dir.path())
+            .field("loaded", &self.library.is_some())
+            .finish_non_exhaustive()
+    }
+}
+
+impl Fmu {
+    /// Extracts `path` and reads its model description; checks that the binary for this
+    /// platform is present (without loading it).
+    pub fn open(path: &Path, limits: &Limits) -> Result<Self, LoadError> {
+        let dir = extract::extract(path, limits)?;
+        let md_path = model_description::path_in(dir.path());
+        if !md_path.is_file() {
+            return Err(LoadError::ModelDescription {
+                file: path.to_path_buf(),
+                element: "modelDescription.xml".into(),
+                message: "the archive has no modelDescription.xml at its root".into(),
+            });
+        }
+        // Errors name the .fmu and the file inside it, not the temporary folder.
+        let shown = path.join("modelDescription.xml");
+        let xml = model_description::read_xml_file(&md_path).map_err(|e| e.rename_file(&shown))?;
+        let model = ModelDescription::parse(&xml, &shown)?;
+        let fmu = Self {
+            library: None,
+            path: path.to_path_buf(),
+            model,
+            dir,
+        };
+        fmu.binary_path()?;
+        Ok(fmu)
+    }
+
+    /// The extraction folder.
+    pub fn dir(&self) -> &Path {
+        self.dir.path()
+    }
+
+    /// `binaries/<platform>/<modelIdentifier>.<ext>`, or an error listing what the FMU has.
+    pub fn binary_path(&self) -> Result<PathBuf, LoadError> {
+        let (platform, ext) = PLATFORM;
+        let rel = format!(
+            "binaries/{platform}/{}.{ext}",
+            self.model.co_simulation.model_identifier
+        );
+        let full = self.dir.path().join(&rel);
+        if full.is_file() {
+            return Ok(full);
+        }
+        let mut have: Vec<String> = std::fs::read_dir(self.dir.path().join("binaries"))
+            .map(|rd| {
+                rd.filter_map(|e| e.ok())
+                    .map(|e| format!("binaries/{}", e.file_name().to_string_lossy()))
+                    .collect()
+            })
+            .unwrap_or_default();
+        have.sort();
+        Err(LoadError::MissingBinary {
+            fmu: self.path.clone(),
+            binary: rel,
+            available: if have.is_empty() {
+                "no binaries folder".into()
+            } else {
+                have.join(", ")
+            },
+        })
+    }
+
+    /// Loads the library (once) and checks every function mrsim calls.
+    pub fn load_library(&mut self) -> Result<(), LoadError> {
+        if self.library.is_none() {
+            let bin = self.binary_path()?;
+            // Errors name the library as a path inside the .fmu, not the temporary folder.
+            let shown = self
+                .path
+                .join(bin.strip_prefix(self.dir.path()).unwrap_or(&bin));
+            let lib = Library::load(&bin, &shown, &self.path).map_err(|e| match e {
+                LoadError::Library {
+                    fmu,
+                    library,
+                    message,
+                } => LoadError::Library {
+                    message: message.replace(&*bin.to_string_lossy(), &library.to_string_lossy()),
+                    fmu,
+                    library,
+                },
+                LoadError::Symbol {
+                    library,
+                    symbol,
+                    message,
+                } => LoadError::Symbol {
+                    message: message.replace(&*bin.to_string_lossy(), &library.to_string_lossy()),
+                    library,
+                    symbol,
+                },
+                other => other,
+            })?;
+            self.library = Some(lib);
+        }
+        Ok(())
+    }
+
+    pub(crate) fn library(&self) -> Option<&Library> {
+        self.library.as_ref()
+    }
+
+    /// `file://` URI of the resources folder, with a trailing slash, as FMPy passes it.
+    pub(crate) fn resource_uri(&self) -> String {
+        let dir = self.dir.path().join("resources");
+        let dir = dir.canonicalize().unwrap_or(dir);
+        let mut uri = String::from("file://");
+        for b in dir.to_string_lossy().bytes() {
+            if b.is_ascii_alphanumeric() || b"-._~/".contains(&b) {
+                uri.push(b as char);
+            } else {
+                uri.push_str(&format!("%{b:02X}"));
+            }
+        }
+        if !uri.ends_with('/') {
+            uri.push('/');
+        }
+        uri
+    }
+}

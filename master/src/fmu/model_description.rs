@@ -1,0 +1,791 @@
+//! A tolerant reader of FMI 2.0 `modelDescription.xml` (fmi-notes.md §1 "Model description").
+//!
+//! Unlike the `fmi` crate's strict schema it accepts `xmlns:xsi`, vendor attributes, unknown
+//! elements and `<Annotations>` inside variables; it keeps units, and it keeps an absent
+//! `dependencies` attribute (= depends on every known) apart from `dependencies=""` (= none).
+//! Every attribute is read as text and parsed here, so a bad value is an error naming the
+//! element, never a silent `None`.
+
+use std::collections::HashMap;
+use std::path::{Path, PathBuf};
+
+use serde::Deserialize;
+
+use crate::load::LoadError;
+use crate::rational::Rational;
+use crate::system::VarType;
+
+/// Largest modelDescription.xml / .ssd / .ssv mrsim reads.
+pub(crate) const MAX_XML_BYTES: u64 = 64 << 20;
+/// Deepest element nesting accepted (the formats need fewer than 10; deep nesting makes the
+/// XML reader slow, up to minutes).
+pub(crate) const MAX_XML_DEPTH: usize = 64;
+
+/// FMI 2.0 causality.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Causality {
+    /// parameter.
+    Parameter,
+    /// calculatedParameter.
+    CalculatedParameter,
+    /// input.
+    Input,
+    /// output.
+    Output,
+    /// local (the default).
+    Local,
+    /// independent.
+    Independent,
+}
+
+/// FMI 2.0 variability.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Variability {
+    /// constant.
+    Constant,
+    /// fixed.
+    Fixed,
+    /// tunable.
+    Tunable,
+    /// discrete.
+    Discrete,
+    /// continuous (the default).
+    Continuous,
+}
+
+/// FMI 2.0 initial.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Initial {
+    /// exact.
+    Exact,
+    /// approx.
+    Approx,
+    /// calculated.
+    Calculated,
+}
+
+/// One ScalarVariable.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ScalarVariable {
+    /// Name (`theta[1]`).
+    pub name: String,
+    /// Value reference.
+    pub vr: u32,
+    /// Description, if any.
+    pub description: Option<String>,
+    /// Causality.
+    pub causality: Causality,
+    /// Variability.
+    pub variability: Variability,
+    /// Initial, if given.
+    pub initial: Option<Initial>,
+    /// Type (Enumeration reads as Integer).
+    pub ty: VarType,
+    /// Start value as written.
+    pub start: Option<String>,
+    /// Unit: the variable's own, else its declared type's.
+    pub unit: Option<String>,
+    /// declaredType, if any.
+    pub declared_type: Option<String>,
+}
+
+/// The CoSimulation element's attributes that mrsim uses.
+#[derive(Debug, Clone, PartialEq, Default)]
+pub struct CoSimulation {
+    /// Library name without extension.
+    pub model_identifier: String,
+    /// canHandleVariableCommunicationStepSize.
+    pub can_handle_variable_communication_step_size: bool,
+    /// canGetAndSetFMUstate.
+    pub can_get_and_set_fmu_state: bool,
+    /// canBeInstantiatedOnlyOncePerProcess.
+    pub can_be_instantiated_only_once_per_process: bool,
+    /// needsExecutionTool.
+    pub needs_execution_tool: bool,
+    /// canInterpolateInputs.
+    pub can_interpolate_inputs: bool,
+    /// maxOutputDerivativeOrder.
+    pub max_output_derivative_order: u32,
+}
+
+/// DefaultExperiment; each value as a float and as written.
+#[derive(Debug, Clone, PartialEq, Default)]
+pub struct DefaultExperiment {
+    /// startTime, s.
+    pub start_time: Option<f64>,
+    /// stopTime, s.
+    pub stop_time: Option<f64>,
+    /// tolerance.
+    pub tolerance: Option<f64>,
+    /// stepSize, s.
+    pub step_size: Option<f64>,
+    /// stepSize as written (for an exact decimal reading).
+    pub step_size_text: Option<String>,
+}
+
+/// One `ModelStructure/Outputs/Unknown`, with 0-based indices into `variables`.
+#[derive(Debug, Clone, PartialEq)]
+pub struct OutputDependency {
+    /// The output variable.
+    pub index: usize,
+    /// `None`: attribute absent (depends on all knowns); `Some(vec![])`: `dependencies=""`.
+    pub dependencies: Option<Vec<usize>>,
+}
+
+/// What mrsim reads from a modelDescription.xml.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ModelDescription {
+    /// fmiVersion (2.0).
+    pub fmi_version: String,
+    /// modelName.
+    pub model_name: String,
+    /// guid.
+    pub guid: String,
+    /// description, if any.
+    pub description: Option<String>,
+    /// generationTool, if any.
+    pub generation_tool: Option<String>,
+    /// CoSimulation.
+    pub co_simulation: CoSimulation,
+    /// Names of the UnitDefinitions.
+    pub units: Vec<String>,
+    /// DefaultExperiment, if present.
+    pub default_experiment: Option<DefaultExperiment>,
+    /// ModelVariables in file order (index + 1 = the FMI index).
+    pub variables: Vec<ScalarVariable>,
+    /// ModelStructure/Outputs.
+    pub outputs: Vec<OutputDependency>,
+    /// Exact period from `<VendorAnnotations><Tool name="delta-cosim">`, if given.
+    pub period: Option<Rational>,
+}
+
+impl ModelDescription {
+    /// Index of the variable called `name`.
+    pub fn variable_index(&self, name: &str) -> Option<usize> {
+        self.variables.iter().position(|v| v.name == name)
+    }
+
+    /// Reads and parses `path`.
+    pub fn read(path: &Path) -> Result<Self, LoadError> {
+        let xml = read_xml_file(path)?;
+        Self::parse(&xml, path)
+    }
+
+    /// Parses the text of a modelDescription.xml; `file` names it in errors.
+    pub fn parse(xml: &str, file: &Path) -> Result<Self, LoadError> {
+        let raw: raw::Md = parse_xml(xml, file)?;
+        convert(raw, file)
+    }
+}
+
+/// Reads an XML file with the size limit.
+pub(crate) fn read_xml_file(path: &Path) -> Result<String, LoadError> {
+    let io = |source| LoadError::Io {
+        path: path.to_path_buf(),
+        source,
+    };
+    let len = std::fs::metadata(path).map_err(io)?.len();
+    if len > MAX_XML_BYTES {
+        return Err(LoadError::Xml {
+            file: path.to_path_buf(),
+            message: format!("{len} bytes, more than the limit of {MAX_XML_BYTES}"),
+        });
+    }
+    let bytes = std::fs::read(path).map_err(io)?;
+    String::from_utf8(bytes).map_err(|e| LoadError::Xml {
+        file: path.to_path_buf(),
+        message: format!("not UTF-8: {e}"),
+    })
+}
+
+/// serde_xml_rs with the settings every mrsim reader needs, after a depth check.
+pub(crate) fn parse_xml<T: for<'de> Deserialize<'de>>(
+    xml: &str,
+    file: &Path,
+) -> Result<T, LoadError> {
+    let err = |message: String| LoadError::Xml {
+        file: file.to_path_buf(),
+        message,
+    };
+    let depth = max_depth(xml);
+    if depth > MAX_XML_DEPTH {
+        return Err(err(format!(
+            "elements nested {depth} deep, more than the limit of {MAX_XML_DEPTH}"
+        )));
+    }
+    serde_xml_rs::SerdeXml::new()
+        .overlapping_sequences(true)
+        .from_str(xml)
+        .map_err(|e| err(e.to_string()))
+}
+
+/// Upper bound of the element nesting depth, by a linear scan (comments, CDATA, processing
+/// instructions, declarations and quoted attribute values are skipped). Only a guard: the XML
+/// reader does the real parsing.
+fn max_depth(xml: &str) -> usize {
+    let b = xml.as_bytes();
+    let (mut i, mut depth, mut max) = (0usize, 0usize, 0usize);
+    let find = |from: usize, pat: &[u8]| -> usize {
+        b.get(from..)
+            .and_then(|s| s.windows(pat.len()).position(|w| w == pat))
+            .map_or(b.len(), |p| from + p + pat.len())
+    };
+    while i < b.len() {
+        if b[i] != b'<' {
+            i += 1;
+            continue;
+        }
+        let rest = &b[i..];
+        if rest.starts_with(b"<!--") {
+            i = find(i + 4, b"-->");
+        } else if rest.starts_with(b"<![CDATA[") {
+            i = find(i + 9, b"]]>");
+        } else if rest.starts_with(b"<?") {
+            i = find(i + 2, b"?>");
+        } else if rest.starts_with(b"<!") {
+            i = find(i + 2, b">");
+        } else if rest.starts_with(b"</") {
+            depth = depth.saturating_sub(1);
+            i = find(i + 2, b">");
+        } else {
+            // Start tag: find its end outside quotes; `/>` closes it at once.
+            let mut j = i + 1;
+            let mut quote = None;
+            let mut self_closing = false;
+            while j < b.len() {
+                let c = b[j];
+                match quote {
+                    Some(q) if c == q => quote = None,
+                    Some(_) => {}
+                    None if c == b'"' || c == b'\'' => quote = Some(c),
+                    None if c == b'>' => {
+                        self_closing = j > i && b[j - 1] == b'/';
+                        break;
+                    }
+                    None => {}
+                }
+                j += 1;
+            }
+            if !self_closing {
+                depth += 1;
+                max = max.max(depth);
+            }
+            i = j + 1;
+        }
+    }
+    max
+}
+
+/// The raw document, all attributes as text (`@` prefix: serde-xml-rs 0.8 attribute keys).
+mod raw {
+    use serde::Deserialize;
+
+    #[derive(Debug, Deserialize)]
+    pub struct Md {
+        #[serde(rename = "@fmiVersion")]
+        pub fmi_version: Option<String>,
+        #[serde(rename = "@modelName")]
+        pub model_name: Option<String>,
+        #[serde(rename = "@guid")]
+        pub guid: Option<String>,
+        #[serde(rename = "@description")]
+        pub description: Option<String>,
+        #[serde(rename = "@generationTool")]
+        pub generation_tool: Option<String>,
+        #[serde(rename = "CoSimulation", default)]
+        pub co_simulation: Vec<Cs>,
+        #[serde(rename = "UnitDefinitions")]
+        pub unit_definitions: Option<UnitDefinitions>,
+        #[serde(rename = "TypeDefinitions")]
+        pub type_definitions: Option<TypeDefinitions>,
+        #[serde(rename = "DefaultExperiment")]
+        pub default_experiment: Option<DefaultExperiment>,
+        #[serde(rename = "ModelVariables")]
+        pub model_variables: Option<ModelVariables>,
+        #[serde(rename = "ModelStructure")]
+        pub model_structure: Option<ModelStructure>,
+        #[serde(rename = "VendorAnnotations")]
+        pub vendor_annotations: Option<VendorAnnotations>,
+    }
+
+    #[derive(Debug, Deserialize)]
+    pub struct Cs {
+        #[serde(rename = "@modelIdentifier")]
+        pub model_identifier: Option<String>,
+        #[serde(rename = "@canHandleVariableCommunicationStepSize")]
+        pub can_handle_variable_communication_step_size: Option<String>,
+        #[serde(rename = "@canGetAndSetFMUstate")]
+        pub can_get_and_set_fmu_state: Option<String>,
+        #[serde(rename = "@canBeInstantiatedOnlyOncePerProcess")]
+        pub can_be_instantiated_only_once_per_process: Option<String>,
+        #[serde(rename = "@needsExecutionTool")]
+        pub needs_execution_tool: Option<String>,
+        #[serde(rename = "@canInterpolateInputs")]
+        pub can_interpolate_inputs: Option<String>,
+        #[serde(rename = "@maxOutputDerivativeOrder")]
+        pub max_output_derivative_order: Option<String>,
+    }
+
+    #[derive(Debug, Deserialize)]
+    pub struct UnitDefinitions {
+        #[serde(rename = "Unit", default)]
+        pub units: Vec<Named>,
+    }
+
+    #[derive(Debug, Deserialize)]
+    pub struct Named {
+        #[serde(rename = "@name")]
+        pub name: Option<String>,
+    }
+
+    #[derive(Debug, Deserialize)]
+    pub struct TypeDefinitions {
+        #[serde(rename = "SimpleType", default)]
+        pub types: Vec<SimpleType>,
+    }
+
+    #[derive(Debug, Deserialize)]
+    pub struct SimpleType {
+        #[serde(rename = "@name")]
+        pub name: Option<String>,
+        #[serde(rename = "Real")]
+        pub real: Option<TypeElem>,
+    }
+
+    #[derive(Debug, Deserialize)]
+    pub struct DefaultExperiment {
+        #[serde(rename = "@startTime")]
+        pub start_time: Option<String>,
+        #[serde(rename = "@stopTime")]
+        pub stop_time: Option<String>,
+        #[serde(rename = "@tolerance")]
+        pub tolerance: Option<String>,
+        #[serde(rename = "@stepSize")]
+        pub step_size: Option<String>,
+    }
+
+    #[derive(Debug, Deserialize)]
+    pub struct ModelVariables {
+        #[serde(rename = "ScalarVariable", default)]
+        pub variables: Vec<ScalarVariable>,
+    }
+
+    #[derive(Debug, Deserialize)]
+    pub struct ScalarVariable {
+        #[serde(rename = "@name")]
+        pub name: Option<String>,
+        #[serde(rename = "@valueReference")]
+        pub value_reference: Option<String>,
+        #[serde(rename = "@description")]
+        pub description: Option<String>,
+        #[serde(rename = "@causality")]
+        pub causality: Option<String>,
+        #[serde(rename = "@variability")]
+        pub variability: Option<String>,
+        #[serde(rename = "@initial")]
+        pub initial: Option<String>,
+        #[serde(rename = "Real")]
+        pub real: Option<TypeElem>,
+        #[serde(rename = "Integer")]
+        pub integer: Option<TypeElem>,
+        #[serde(rename = "Boolean")]
+        pub boolean: Option<TypeElem>,
+        #[serde(rename = "String")]
+        pub string: Option<TypeElem>,
+        #[serde(rename = "Enumeration")]
+        pub enumeration: Option<TypeElem>,
+    }
+
+    #[derive(Debug, Deserialize)]
+    pub struct TypeElem {
+        #[serde(rename = "@start")]
+        pub start: Option<String>,
+        #[serde(rename = "@unit")]
+        pub unit: Option<String>,
+        #[serde(rename = "@declaredType")]
+        pub declared_type: Option<String>,
+    }
+
+    #[derive(Debug, Deserialize)]
+    pub struct ModelStructure {
+        #[serde(rename = "Outputs")]
+        pub outputs: Option<Unknowns>,
+    }
+
+    #[derive(Debug, Deserialize)]
+    pub struct Unknowns {
+        #[serde(rename = "Unknown", default)]
+        pub unknowns: Vec<Unknown>,
+    }
+
+    #[derive(Debug, Deserialize)]
+    pub struct Unknown {
+        #[serde(rename = "@index")]
+        pub index: Option<String>,
+        #[serde(rename = "@dependencies")]
+        pub dependencies: Option<String>,
+    }
+
+    #[derive(Debug, Deserialize)]
+    pub struct VendorAnnotations {
+        #[serde(rename = "Tool", default)]
+        pub tools: Vec<Tool>,
+    }
+
+    /// `<Tool name="delta-cosim">` with the period on the Tool itself or on a child element
+    /// `Rate`/`Period`/`dc:Rate`.
+    #[derive(Debug, Deserialize)]
+    pub struct Tool {
+        #[serde(rename = "@name")]
+        pub name: Option<String>,
+        #[serde(rename = "@period")]
+        pub period: Option<String>,
+        #[serde(rename = "Rate", alias = "dc:Rate", alias = "Period")]
+        pub rate: Option<PeriodElem>,
+    }
+
+    #[derive(Debug, Deserialize)]
+    pub struct PeriodElem {
+        #[serde(rename = "@period", alias = "@value")]
+        pub period: Option<String>,
+    }
+}
+
+/// The vendor-annotation tool name whose period mrsim reads.
+pub const TOOL_NAME: &str = "delta-cosim";
+
+struct Ctx<'a> {
+    file: &'a Path,
+}
+
+impl Ctx<'_> {
+    fn err(&self, element: impl Into<String>, message: impl Into<String>) -> LoadError {
+        LoadError::ModelDescription {
+            file: self.file.to_path_buf(),
+            element: element.into(),
+            message: message.into(),
+        }
+    }
+
+    fn bool_attr(&self, element: &str, attr: &str, v: &Option<String>) -> Result<bool, LoadError> {
+        match v.as_deref().map(str::trim) {
+            None => Ok(false),
+            Some("true" | "1") => Ok(true),
+            Some("false" | "0") => Ok(false),
+            Some(other) => Err(self.err(
+                element,
+                format!("{attr}=\"{other}\" is not a boolean (true/false)"),
+            )),
+        }
+    }
+
+    fn f64_attr(
+        &self,
+        element: &str,
+        attr: &str,
+        v: &Option<String>,
+    ) -> Result<Option<f64>, LoadError> {
+        v.as_deref()
+            .map(|s| {
+                s.trim()
+                    .parse::<f64>()
+                    .ok()
+                    .filter(|x| x.is_finite())
+                    .ok_or_else(|| {
+                        self.err(element, format!("{attr}=\"{s}\" is not a finite number"))
+                    })
+            })
+            .transpose()
+    }
+}
+
+fn convert(raw: raw::Md, file: &Path) -> Result<ModelDescription, LoadError> {
+    let cx = Ctx { file };
+    let root = "fmiModelDescription";
+    let fmi_version = raw.fmi_version.ok_or_else(|| LoadError::FmiVersion {
+        file: file.to_path_buf(),
+        found: None,
+    })?;
+    if !(fmi_version.trim() == "2.0" || fmi_version.trim().starts_with("2.0.")) {
+        return Err(LoadError::FmiVersion {
+            file: file.to_path_buf(),
+            found: Some(fmi_version),
+        });
+    }
+    let model_name = raw
+        .model_name
+        .ok_or_else(|| cx.err(root, "attribute modelName is missing"))?;
+    let guid = raw
+        .guid
+        .ok_or_else(|| cx.err(root, "attribute guid is missing"))?;
+
+    let mut cs_list = raw.co_simulation.into_iter();
+    let cs = cs_list.next().ok_or_else(|| {
+        cx.err(
+            root,
+            "no CoSimulation element: mrsim runs FMI 2.0 Co-Simulation FMUs only",
+        )
+    })?;
+    let e = "CoSimulation";
+    let model_identifier = cs
+        .model_identifier
+        .clone()
+        .filter(|s| !s.trim().is_empty())
+        .ok_or_else(|| cx.err(e, "attribute modelIdentifier is missing"))?;
+    if model_identifier.contains(['/', '\\', '\0']) || model_identifier.contains("..") {
+        return Err(cx.err(
+            e,
+            format!("modelIdentifier `{model_identifier}` is not a plain file name"),
+        ));
+    }
+    let co_simulation = CoSimulation {
+        model_identifier,
+        can_handle_variable_communication_step_size: cx.bool_attr(
+            e,
+            "canHandleVariableCommunicationStepSize",
+            &cs.can_handle_variable_communication_step_size,
+        )?,
+        can_get_and_set_fmu_state: cx.bool_attr(
+            e,
+            "canGetAndSetFMUstate",
+            &cs.can_get_and_set_fmu_state,
+        )?,
+        can_be_instantiated_only_once_per_process: cx.bool_attr(
+            e,
+            "canBeInstantiatedOnlyOncePerProcess",
+            &cs.can_be_instantiated_only_once_per_process,
+        )?,
+        needs_execution_tool: cx.bool_attr(e, "needsExecutionTool", &cs.needs_execution_tool)?,
+        can_interpolate_inputs: cx.bool_attr(
+            e,
+            "canInterpolateInputs",
+            &cs.can_interpolate_inputs,
+        )?,
+        max_output_derivative_order: match cs.max_output_derivative_order.as_deref() {
+            None => 0,
+            Some(s) => s.trim().parse().map_err(|_| {
+                cx.err(
+                    e,
+                    format!("maxOutputDerivativeOrder=\"{s}\" is not an unsigned integer"),
+                )
+            })?,
+        },
+    };
+
+    let units = raw
+        .unit_definitions
+        .map(|u| u.units.into_iter().filter_map(|n| n.name).collect())
+        .unwrap_or_default();
+
+    let type_units: HashMap<String, String> = raw
+        .type_definitions
+        .map(|t| {
+            t.types
+                .into_iter()
+                .filter_map(|s| Some((s.name?, s.real?.unit?)))
+                .collect()
+        })
+        .unwrap_or_default();
+
+    let default_experiment = raw
+        .default_experiment
+        .map(|d| {
+            let e = "DefaultExperiment";
+            Ok::<_, LoadError>(DefaultExperiment {
+                start_time: cx.f64_attr(e, "startTime", &d.start_time)?,
+                stop_time: cx.f64_attr(e, "stopTime", &d.stop_time)?,
+                tolerance: cx.f64_attr(e, "tolerance", &d.tolerance)?,
+                step_size: cx.f64_attr(e, "stepSize", &d.step_size)?,
+                step_size_text: d.step_size.map(|s| s.trim().to_string()),
+            })
+        })
+        .transpose()?;
+
+    let raw_vars = raw.model_variables.map(|m| m.variables).unwrap_or_default();
+    let mut variables = Vec::with_capacity(raw_vars.len());
+    let mut names: HashMap<String, usize> = HashMap::with_capacity(raw_vars.len());
+    for (i, v) in raw_vars.into_iter().enumerate() {
+        let var = convert_variable(&cx, i, v, &type_units)?;
+        if let Some(first) = names.insert(var.name.clone(), i) {
+            return Err(cx.err(
+                format!("ScalarVariable {} `{}`", i + 1, var.name),
+                format!("duplicate variable name (also variable {})", first + 1),
+            ));
+        }
+        variables.push(var);
+    }
+
+    let n = variables.len();
+    let mut outputs = Vec::new();
+    for (k, u) in raw
+        .model_structure
+        .and_then(|m| m.outputs)
+        .map(|o| o.unknowns)
+        .unwrap_or_default()
+        .into_iter()
+        .enumerate()
+    {
+        let el = format!("ModelStructure/Outputs/Unknown {}", k + 1);
+        let index_in_range = |s: &str, what: &str| -> Result<usize, LoadError> {
+            match s.trim().parse::<usize>() {
+                Ok(i) if (1..=n).contains(&i) => Ok(i - 1),
+                _ => Err(cx.err(
+                    &el,
+                    format!("{what} `{s}` is not a variable index in 1..={n}"),
+                )),
+            }
+        };
+        let index = index_in_range(
+            u.index
+                .as_deref()
+                .ok_or_else(|| cx.err(&el, "attribute index is missing"))?,
+            "index",
+        )?;
+        let dependencies = u
+            .dependencies
+            .as_deref()
+            .map(|d| {
+                d.split_whitespace()
+                    .map(|s| index_in_range(s, "dependency"))
+                    .collect::<Result<Vec<_>, _>>()
+            })
+            .transpose()?;
+        outputs.push(OutputDependency {
+            index,
+            dependencies,
+        });
+    }
+
+    let mut period = None;
+    for tool in raw
+        .vendor_annotations
+        .map(|v| v.tools)
+        .unwrap_or_default()
+        .into_iter()
+        .filter(|t| t.name.as_deref() == Some(TOOL_NAME))
+    {
+        let text = tool.period.or_else(|| tool.rate.and_then(|r| r.period));
+        if let Some(text) = text {
+            let el = format!("VendorAnnotations/Tool[@name=\"{TOOL_NAME}\"]");
+            let p = Rational::parse(&text).map_err(|e| cx.err(&el, format!("period: {e}")))?;
+            if p.num() <= 0 {
+                return Err(cx.err(&el, format!("period {p} is not positive")));
+            }
+            period = Some(p);
+        }
+    }
+
+    Ok(ModelDescription {
+        fmi_version,
+        model_name,
+        guid,
+        description: raw.description,
+        generation_tool: raw.generation_tool,
+        co_simulation,
+        units,
+        default_experiment,
+        variables,
+        outputs,
+        period,
+    })
+}
+
+fn convert_variable(
+    cx: &Ctx<'_>,
+    i: usize,
+    v: raw::ScalarVariable,
+    type_units: &HashMap<String, String>,
+) -> Result<ScalarVariable, LoadError> {
+    let name = v.name.ok_or_else(|| {
+        cx.err(
+            format!("ScalarVariable {}", i + 1),
+            "attribute name is missing",
+        )
+    })?;
+    let el = format!("ScalarVariable {} `{}`", i + 1, name);
+    let vr_text = v
+        .value_reference
+        .ok_or_else(|| cx.err(&el, "attribute valueReference is missing"))?;
+    let vr = vr_text.trim().parse::<u32>().map_err(|_| {
+        cx.err(
+            &el,
+            format!("valueReference `{vr_text}` is not an unsigned 32-bit integer"),
+        )
+    })?;
+    let causality = match v.causality.as_deref().map(str::trim) {
+        None | Some("local") => Causality::Local,
+        Some("parameter") => Causality::Parameter,
+        Some("calculatedParameter") => Causality::CalculatedParameter,
+        Some("input") => Causality::Input,
+        Some("output") => Causality::Output,
+        Some("independent") => Causality::Independent,
+        Some(o) => return Err(cx.err(&el, format!("unknown causality `{o}`"))),
+    };
+    let variability = match v.variability.as_deref().map(str::trim) {
+        None | Some("continuous") => Variability::Continuous,
+        Some("constant") => Variability::Constant,
+        Some("fixed") => Variability::Fixed,
+        Some("tunable") => Variability::Tunable,
+        Some("discrete") => Variability::Discrete,
+        Some(o) => return Err(cx.err(&el, format!("unknown variability `{o}`"))),
+    };
+    let initial = match v.initial.as_deref().map(str::trim) {
+        None => None,
+        Some("exact") => Some(Initial::Exact),
+        Some("approx") => Some(Initial::Approx),
+        Some("calculated") => Some(Initial::Calculated),
+        Some(o) => return Err(cx.err(&el, format!("unknown initial `{o}`"))),
+    };
+    let typed = [
+        (VarType::Real, v.real),
+        (VarType::Integer, v.integer),
+        (VarType::Boolean, v.boolean),
+        (VarType::String, v.string),
+        (VarType::Integer, v.enumeration),
+    ];
+    let mut found = typed.into_iter().filter_map(|(t, e)| Some((t, e?)));
+    let (ty, elem) = found.next().ok_or_else(|| {
+        cx.err(
+            &el,
+            "no type element (Real, Integer, Boolean, String or Enumeration)",
+        )
+    })?;
+    if found.next().is_some() {
+        return Err(cx.err(&el, "more than one type element"));
+    }
+    let unit = elem.unit.clone().or_else(|| {
+        elem.declared_type
+            .as_ref()
+            .and_then(|d| type_units.get(d).cloned())
+    });
+    Ok(ScalarVariable {
+        name,
+        vr,
+        description: v.description,
+        causality,
+        variability,
+        initial,
+        ty,
+        start: elem.start,
+        unit,
+        declared_type: elem.declared_type,
+    })
+}
+
+/// Path of `modelDescription.xml` in an extracted FMU.
+pub(crate) fn path_in(dir: &Path) -> PathBuf {
+    dir.join("modelDescription.xml")
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn depth_guard() {
+        assert_eq!(max_depth("<a><b/><c x='>'><d></d></c></a>"), 3);
+        assert_eq!(max_depth("<?xml version='1.0'?><!-- <x><y> --><a/>"), 0);
+        let deep = format!("{}{}", "<a>".repeat(1000), "</a>".repeat(1000));
+        assert!(parse_xml::<raw::Md>(&deep, Path::new("m.xml")).is_err());
+    }
+}

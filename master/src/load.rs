@@ -1,0 +1,983 @@
+//! `load`: a .ssd, .ssp or single .fmu -> a validated [`System`] plus one instantiated
+//! [`Unit`] per component. `validate` does the same without loading any binary.
+//!
+//! Rate of a component, first that applies: the .ssd's `org.delta-cosim.rate` annotation >
+//! libcosim's `osp:StepSizeHint` (recovered with [`Rational::from_f64`]) > the FMU's own
+//! `<VendorAnnotations><Tool name="delta-cosim">` period > DefaultExperiment stepSize when the
+//! FMU says `canHandleVariableCommunicationStepSize="false"` > continuous.
+//! Parameter precedence: FMU start < .ssd ParameterBindings < `--param`.
+
+use std::collections::HashMap;
+use std::fmt;
+use std::path::{Path, PathBuf};
+use std::str::FromStr;
+use std::sync::Arc;
+
+use crate::fmu::model_description::{Causality, ModelDescription, Variability};
+use crate::fmu::{Fmu, FmuUnit, Limits};
+use crate::rational::Rational;
+use crate::ssp::{self, Ssd, SsdComponent};
+use crate::system::{Component, Connection, Port, Rate, System, Value, VarType};
+use crate::unit::{Unit, UnitError};
+
+/// Largest denominator tried when a float period is turned into a fraction.
+const MAX_PERIOD_DEN: i64 = 1_000_000_000;
+
+/// Why a file could not be loaded. Every message names the file and the element, component
+/// or variable concerned.
+#[derive(Debug, thiserror::Error)]
+pub enum LoadError {
+    /// A file could not be read or written.
+    #[error("{}: {source}", path.display())]
+    Io {
+        /// The file.
+        path: PathBuf,
+        /// The OS error.
+        source: std::io::Error,
+    },
+    /// Not a .ssd, .ssp or .fmu.
+    #[error("{}: not a .ssd, .ssp or .fmu file", path.display())]
+    UnsupportedFile {
+        /// The file.
+        path: PathBuf,
+    },
+    /// The zip archive (or one entry) is unreadable.
+    #[error("{}{}: not a readable zip archive: {message}", archive.display(), entry.as_ref().map(|e| format!(", entry `{e}`")).unwrap_or_default())]
+    Zip {
+        /// The archive.
+        archive: PathBuf,
+        /// The entry, if the error concerns one.
+        entry: Option<String>,
+        /// What the zip reader said.
+        message: String,
+    },
+    /// An entry that would land outside the folder, or a symlink.
+    #[error("{}: entry `{entry}` refused: {reason}", archive.display())]
+    UnsafeEntry {
+        /// The archive.
+        archive: PathBuf,
+        /// Entry name as stored.
+        entry: String,
+        /// Why.
+        reason: String,
+    },
+    /// Too many entries or too many uncompressed bytes.
+    #[error("{}: refused: {message}", archive.display())]
+    ArchiveLimit {
+        /// The archive.
+        archive: PathBuf,
+        /// Which limit.
+        message: String,
+    },
+    /// Not well-formed XML, or over a size or depth limit.
+    #[error("{}: malformed XML: {message}", file.display())]
+    Xml {
+        /// The XML file.
+        file: PathBuf,
+        /// What the reader said.
+        message: String,
+    },
+    /// fmiVersion is not 2.0.
+    #[error("{}: {}", file.display(), match found { Some(v) => format!("fmiVersion=\"{v}\": mrsim imports FMI 2.0 only"), None => "attribute fmiVersion is missing (is this an FMI 2.0 modelDescription.xml?)".into() })]
+    FmiVersion {
+        /// The modelDescription.xml.
+        file: PathBuf,
+        /// The version found.
+        found: Option<String>,
+    },
+    /// A model description element is missing or has a bad value.
+    #[error("{}: {element}: {message}", file.display())]
+    ModelDescription {
+        /// The modelDescription.xml.
+        file: PathBuf,
+        /// Element (e.g. `ScalarVariable 3 \`x\``).
+        element: String,
+        /// What is wrong.
+        message: String,
+    },
+    /// No binary for this platform.
+    #[error("{}: no binary for this platform: {binary} is missing (the FMU has: {available})", fmu.display())]
+    MissingBinary {
+        /// The .fmu.
+        fmu: PathBuf,
+        /// Expected path inside the FMU.
+        binary: String,
+        /// What it has instead.
+        available: String,
+    },
+    /// The library did not load (missing dependency, wrong architecture...).
+    #[error("{}: cannot load {}: {message}", fmu.display(), library.display())]
+    Library {
+        /// The .fmu.
+        fmu: PathBuf,
+        /// The library.
+        library: PathBuf,
+        /// What the loader said.
+        message: String,
+    },
+    /// A required FMI function is not exported.
+    #[error("{}: required function {symbol} is missing: {message}", library.display())]
+    Symbol {
+        /// The library.
+        library: PathBuf,
+        /// The function.
+        symbol: &'static str,
+        /// What the loader said.
+        message: String,
+    },
+    /// fmi2Instantiate failed.
+    #[error("{}: component `{component}`: {message}", fmu.display())]
+    Instantiate {
+        /// The .fmu.
+        fmu: PathBuf,
+        /// The component.
+        component: String,
+        /// Why.
+        message: String,
+    },
+    /// A .ssd/.ssv element is missing, malformed or unsupported.
+    #[error("{}: {element}: {message}", file.display())]
+    Ssd {
+        /// The .ssd (or .ssv).
+        file: PathBuf,
+        /// The element.
+        element: String,
+        /// What is wrong.
+        message: String,
+    },
+    /// A connection names a component that does not exist.
+    #[error("{}: {element}: unknown component `{component}`", file.display())]
+    UnknownComponent {
+        /// The .ssd.
+        file: PathBuf,
+        /// The connection.
+        element: String,
+        /// The name used.
+        component: String,
+    },
+    /// A connection or connector names a variable the FMU does not have.
+    #[error("{}: {element}: component `{component}` has no variable `{connector}`", file.display())]
+    UnknownConnector {
+        /// The .ssd.
+        file: PathBuf,
+        /// The connection or connector.
+        element: String,
+        /// The component.
+        component: String,
+        /// The name used.
+        connector: String,
+    },
+    /// A connection does not go from an output to an input.
+    #[error("{}: {element}: causality mismatch: {message}", file.display())]
+    Causality {
+        /// The .ssd.
+        file: PathBuf,
+        /// The connection.
+        element: String,
+        /// What is connected to what.
+        message: String,
+    },
+    /// A connection joins variables of different types.
+    #[error("{}: {element}: type mismatch: {message}", file.display())]
+    TypeMismatch {
+        /// The .ssd.
+        file: PathBuf,
+        /// The connection.
+        element: String,
+        /// The two types.
+        message: String,
+    },
+    /// Two connections end at the same input.
+    #[error("{}: {element}: input `{input}` already has a source ({first})", file.display())]
+    DoubleConnection {
+        /// The .ssd.
+        file: PathBuf,
+        /// The second connection.
+        element: String,
+        /// `component.variable`.
+        input: String,
+        /// The first connection.
+        first: String,
+    },
+    /// A period that is not a positive number, or a fixed-step FMU without one.
+    #[error("{}: component `{component}`: {message}", file.display())]
+    BadPeriod {
+        /// The .ssd or .fmu.
+        file: PathBuf,
+        /// The component.
+        component: String,
+        /// What is wrong.
+        message: String,
+    },
+    /// stopTime < startTime.
+    #[error("{}: stop time {stop} s is before start time {start} s", file.display())]
+    StopBeforeStart {
+        /// The file.
+        file: PathBuf,
+        /// Start, s.
+        start: Rational,
+        /// Stop, s.
+        stop: Rational,
+    },
+    /// A parameter binding or `--param` names a variable that does not exist.
+    #[error("{}: {origin}: unknown parameter `{component}.{variable}`", file.display())]
+    UnknownParameter {
+        /// The system file.
+        file: PathBuf,
+        /// Where the value came from.
+        origin: String,
+        /// The component.
+        component: String,
+        /// The variable.
+        variable: String,
+    },
+    /// A parameter value that cannot be applied (wrong type, not settable, bad text).
+    #[error("{}: {origin}: parameter `{target}`: {message}", file.display())]
+    BadParameter {
+        /// The system file.
+        file: PathBuf,
+        /// Where the value came from.
+        origin: String,
+        /// `component.variable`.
+        target: String,
+        /// What is wrong.
+        message: String,
+    },
+    /// A `--param` text that is not `component.variable=value`.
+    #[error("--param `{text}`: {message}")]
+    BadOverride {
+        /// The text given.
+        text: String,
+        /// What is wrong.
+        message: String,
+    },
+    /// An FMU call made while loading (setting a String parameter) failed.
+    #[error("{}: {source}", file.display())]
+    Unit {
+        /// The system file.
+        file: PathBuf,
+        /// The failed call.
+        source: UnitError,
+    },
+}
+
+impl LoadError {
+    /// The same error naming `shown` instead of the file actually read (a temporary path).
+    pub(crate) fn rename_file(self, shown: &Path) -> Self {
+        match self {
+            Self::Io { source, .. } => Self::Io {
+                path: shown.to_path_buf(),
+                source,
+            },
+            Self::Xml { message, .. } => Self::Xml {
+                file: shown.to_path_buf(),
+                message,
+            },
+            other => other,
+        }
+    }
+}
+
+/// `--param component.variable=value`.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct ParamOverride {
+    /// Component name (text before the first `.`).
+    pub component: String,
+    /// Variable name (the rest; may itself contain dots).
+    pub variable: String,
+    /// Value as written; parsed once the variable's type is known.
+    pub value: String,
+}
+
+impl FromStr for ParamOverride {
+    type Err = LoadError;
+
+    fn from_str(text: &str) -> Result<Self, LoadError> {
+        let bad = |message: &str| LoadError::BadOverride {
+            text: text.to_string(),
+            message: message.to_string(),
+        };
+        let (target, value) = text
+            .split_once('=')
+            .ok_or_else(|| bad("expected component.variable=value"))?;
+        let target = target.trim();
+        let (component, variable) = target
+            .split_once('.')
+            .ok_or_else(|| bad("expected component.variable=value (no `.` before `=`)"))?;
+        if component.is_empty() || variable.is_empty() {
+            return Err(bad("empty component or variable name"));
+        }
+        Ok(Self {
+            component: component.to_string(),
+            variable: variable.to_string(),
+            value: value.trim().to_string(),
+        })
+    }
+}
+
+impl fmt::Display for ParamOverride {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(f, "{}.{}={}", self.component, self.variable, self.value)
+    }
+}
+
+/// Options of [`load_with`].
+#[derive(Debug, Clone, Default)]
+pub struct LoadOptions {
+    /// Print fmi2OK-level FMU messages and turn the FMUs' debug logging on.
+    pub verbose: bool,
+    /// Archive limits.
+    pub limits: Limits,
+}
+
+/// What `mrsim info` shows about one component.
+#[derive(Debug, Clone)]
+pub struct ComponentInfo {
+    /// Component name (same index as in `System::components`).
+    pub name: String,
+    /// The FMU (path, model description with variables and units).
+    pub fmu: Arc<Fmu>,
+    /// Where the rate came from (e.g. "dc:Rate annotation", "DefaultExperiment stepSize").
+    pub rate_source: &'static str,
+}
+
+/// A resolved system without instances (`mrsim validate`, `mrsim info`).
+#[derive(Debug)]
+pub struct Validated {
+    /// The system.
+    pub system: System,
+    /// Per component, in the order of `system.components`.
+    pub components: Vec<ComponentInfo>,
+    /// Non-fatal findings (unconnected inputs, ...), one sentence each.
+    pub warnings: Vec<String>,
+    /// The file given.
+    pub file: PathBuf,
+}
+
+/// A loaded system: instantiated, String parameters already set (the [`Unit`] trait has no
+/// string setter, so `system.parameters` here holds only Real/Integer/Boolean values, which
+/// the runner sets before initialisation).
+///
+/// Drop order is field order: units (fmi2FreeInstance) first; each unit holds the `Arc<Fmu>`
+/// that owns its library and extraction folder, so those go last whatever the caller does.
+pub struct Loaded {
+    /// One instance per component, same order as `system.components`.
+    pub units: Vec<Box<dyn Unit>>,
+    /// The system.
+    pub system: System,
+    /// Per component, in the order of `system.components`.
+    pub components: Vec<ComponentInfo>,
+    /// Non-fatal findings, one sentence each.
+    pub warnings: Vec<String>,
+    /// The file given.
+    pub file: PathBuf,
+}
+
+impl fmt::Debug for Loaded {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.debug_struct("Loaded")
+            .field("system", &self.system)
+            .field("units", &self.units.len())
+            .field("warnings", &self.warnings)
+            .finish_non_exhaustive()
+    }
+}
+
+/// Loads and instantiates `path` (.ssd, .ssp or .fmu) with default options.
+pub fn load(path: &Path, overrides: &[ParamOverride]) -> Result<Loaded, LoadError> {
+    load_with(path, overrides, &LoadOptions::default())
+}
+
+/// Loads and instantiates `path` with `options`.
+pub fn load_with(
+    path: &Path,
+    overrides: &[ParamOverride],
+    options: &LoadOptions,
+) -> Result<Loaded, LoadError> {
+    // Each ComponentInfo (and later each unit) holds its Arc<Fmu>.
+    let (v, _fmus) = resolve_file(path, overrides, options, true)?;
+    let mut system = v.system;
+    let mut units: Vec<Box<dyn Unit>> = Vec::with_capacity(v.components.len());
+    for (info, comp) in v.components.iter().zip(&mut system.components) {
+        let mut unit = FmuUnit::instantiate(&info.fmu, &info.name, options.verbose)?;
+        for (port, value) in &comp.parameters {
+            if let Value::String(s) = value {
+                unit.set_string(&[port.vr], &[s.as_str()])
+                    .map_err(|source| LoadError::Unit {
+                        file: path.to_path_buf(),
+                        source,
+                    })?;
+            }
+        }
+        // Set here; the runner sets the other types and never sees a String.
+        comp.parameters
+            .retain(|(_, value)| !matches!(value, Value::String(_)));
+        units.push(Box::new(unit));
+    }
+    Ok(Loaded {
+        units,
+        system,
+        components: v.components,
+        warnings: v.warnings,
+        file: v.file,
+    })
+}
+
+/// Parses and resolves `path` without loading any FMU binary (their presence is checked).
+pub fn validate(path: &Path, overrides: &[ParamOverride]) -> Result<Validated, LoadError> {
+    resolve_file(path, overrides, &LoadOptions::default(), false).map(|(v, _)| v)
+}
+
+fn resolve_file(
+    path: &Path,
+    overrides: &[ParamOverride],
+    options: &LoadOptions,
+    load_binaries: bool,
+) -> Result<(Validated, Vec<Arc<Fmu>>), LoadError> {
+    let ext = path
+        .extension()
+        .map(|e| e.to_string_lossy().to_ascii_lowercase())
+        .unwrap_or_default();
+    match ext.as_str() {
+        "fmu" => {
+            let mut fmu = Fmu::open(path, &options.limits)?;
+            if load_binaries {
+                fmu.load_library()?;
+            }
+            let md = &fmu.model;
+            let de = md.default_experiment.clone().unwrap_or_default();
+            let time = |x: Option<f64>, what: &str| -> Result<Option<Rational>, LoadError> {
+                x.map(|x| {
+                    Rational::from_f64(x, MAX_PERIOD_DEN).map_err(|e| LoadError::ModelDescription {
+                        file: path.join("modelDescription.xml"),
+                        element: "DefaultExperiment".into(),
+                        message: format!("{what}: {e}"),
+                    })
+                })
+                .transpose()
+            };
+            let ssd = Ssd {
+                file: path.to_path_buf(),
+                shown: path.to_path_buf(),
+                name: md.model_name.clone(),
+                components: vec![SsdComponent {
+                    name: md.model_name.clone(),
+                    source: path.display().to_string(),
+                    source_path: path.to_path_buf(),
+                    connectors: Vec::new(),
+                    rate: None,
+                    step_size_hint: None,
+                    parameters: Vec::new(),
+                }],
+                connections: Vec::new(),
+                start_time: time(de.start_time, "startTime")?,
+                stop_time: time(de.stop_time, "stopTime")?,
+                parameters: Vec::new(),
+            };
+            let fmus = vec![Arc::new(fmu)];
+            resolve(&ssd, fmus, overrides)
+        }
+        "ssd" => {
+            let ssd = ssp::read_ssd(path)?;
+            let fmus = open_fmus(&ssd, options, load_binaries)?;
+            resolve(&ssd, fmus, overrides)
+        }
+        "ssp" => {
+            // The archive's folder is only needed until its FMUs are extracted themselves.
+            let archive = ssp::read_ssp(path, &options.limits)?;
+            let fmus = open_fmus(&archive.ssd, options, load_binaries)?;
+            let mut ssd = archive.ssd.clone();
+            ssd.file = path.to_path_buf();
+            let r = resolve(&ssd, fmus, overrides);
+            drop(archive);
+            r
+        }
+        _ => Err(LoadError::UnsupportedFile {
+            path: path.to_path_buf(),
+        }),
+    }
+    .map(|(mut v, f)| {
+        v.file = path.to_path_buf();
+        (v, f)
+    })
+}
+
+/// Opens every distinct FMU file once, in component order (one Arc per component).
+fn open_fmus(
+    ssd: &Ssd,
+    options: &LoadOptions,
+    load_binaries: bool,
+) -> Result<Vec<Arc<Fmu>>, LoadError> {
+    let mut by_file: HashMap<PathBuf, Arc<Fmu>> = HashMap::new();
+    let mut out = Vec::with_capacity(ssd.components.len());
+    for c in &ssd.components {
+        let key = c.source_path.canonicalize().map_err(|e| LoadError::Ssd {
+            file: ssd.shown.clone(),
+            element: format!("ssd:Component `{}`", c.name),
+            message: format!("source `{}`: {}: {e}", c.source, c.source_path.display()),
+        })?;
+        let fmu = match by_file.get(&key) {
+            Some(f) => Arc::clone(f),
+            None => {
+                let mut fmu = Fmu::open(&c.source_path, &options.limits)?;
+                if load_binaries {
+                    fmu.load_library()?;
+                }
+                let fmu = Arc::new(fmu);
+                by_file.insert(key, Arc::clone(&fmu));
+                fmu
+            }
+        };
+        out.push(fmu);
+    }
+    Ok(out)
+}
+
+fn port(md: &ModelDescription, i: usize) -> Port {
+    let v = &md.variables[i];
+    Port {
+        name: v.name.clone(),
+        vr: v.vr,
+        ty: v.ty,
+        unit: v.unit.clone(),
+    }
+}
+
+fn type_name(t: VarType) -> &'static str {
+    match t {
+        VarType::Real => "Real",
+        VarType::Integer => "Integer",
+        VarType::Boolean => "Boolean",
+        VarType::String => "String",
+    }
+}
+
+/// Per component: variable indices of its inputs and outputs.
+struct Io {
+    inputs: Vec<usize>,
+    outputs: Vec<usize>,
+}
+
+fn resolve(
+    ssd: &Ssd,
+    fmus: Vec<Arc<Fmu>>,
+    overrides: &[ParamOverride],
+) -> Result<(Validated, Vec<Arc<Fmu>>), LoadError> {
+    let file = &ssd.shown;
+    let mut warnings = Vec::new();
+
+    // Names unique.
+    let mut index: HashMap<&str, usize> = HashMap::new();
+    for (i, c) in ssd.components.iter().enumerate() {
+        if index.insert(c.name.as_str(), i).is_some() {
+            return Err(LoadError::Ssd {
+                file: file.clone(),
+                element: format!("ssd:Component `{}`", c.name),
+                message: "duplicate component name".into(),
+            });
+        }
+    }
+
+    // FMUs that forbid a second instance.
+    for (i, fmu) in fmus.iter().enumerate() {
+        let cs = &fmu.model.co_simulation;
+        if cs.can_be_instantiated_only_once_per_process
+            && let Some(j) = (0..i).find(|&j| Arc::ptr_eq(&fmus[j], fmu))
+        {
+            return Err(LoadError::Ssd {
+                file: file.clone(),
+                element: format!("ssd:Component `{}`", ssd.components[i].name),
+                message: format!(
+                    "{} says canBeInstantiatedOnlyOncePerProcess, and component `{}` already uses it",
+                    fmu.path.display(),
+                    ssd.components[j].name
+                ),
+            });
+        }
+        if cs.needs_execution_tool && !(0..i).any(|j| Arc::ptr_eq(&fmus[j], fmu)) {
+            warnings.push(format!(
+                "{}: needsExecutionTool=\"true\": it may need another tool installed",
+                fmu.path.display()
+            ));
+        }
+    }
+
+    let mut components = Vec::with_capacity(ssd.components.len());
+    let mut infos = Vec::with_capacity(ssd.components.len());
+    let mut ios = Vec::with_capacity(ssd.components.len());
+    for (sc, fmu) in ssd.components.iter().zip(&fmus) {
+        let md = &fmu.model;
+        let el = format!("ssd:Component `{}`", sc.name);
+        // Declared connectors must exist in the FMU.
+        for con in &sc.connectors {
+            let Some(vi) = md.variable_index(&con.name) else {
+                return Err(LoadError::UnknownConnector {
+                    file: file.clone(),
+                    element: format!("{el}, ssd:Connector `{}`", con.name),
+                    component: sc.name.clone(),
+                    connector: con.name.clone(),
+                });
+            };
+            let v = &md.variables[vi];
+            if let Some(t) = con.ty
+                && t != v.ty
+            {
+                warnings.push(format!(
+                    "{}: {el}: connector `{}` is declared {} but the FMU variable is {}",
+                    file.display(),
+                    con.name,
+                    type_name(t),
+                    type_name(v.ty)
+                ));
+            }
+        }
+        let (rate, rate_source) = component_rate(file, sc, md)?;
+        let inputs: Vec<usize> = (0..md.variables.len())
+            .filter(|&i| md.variables[i].causality == Causality::Input)
+            .collect();
+        let outputs: Vec<usize> = (0..md.variables.len())
+            .filter(|&i| md.variables[i].causality == Causality::Output)
+            .collect();
+        let output_dependencies = outputs
+            .iter()
+            .map(|&o| {
+                md.outputs
+                    .iter()
+                    .find(|d| d.index == o)
+                    .and_then(|d| d.dependencies.as_ref())
+                    .map(|deps| {
+                        deps.iter()
+                            .filter_map(|dv| inputs.iter().position(|&i| i == *dv))
+                            .collect()
+                    })
+            })
+            .collect();
+        components.push(Component {
+            name: sc.name.clone(),
+            rate,
+            inputs: inputs.iter().map(|&i| port(md, i)).collect(),
+            outputs: outputs.iter().map(|&i| port(md, i)).collect(),
+            output_dependencies,
+            parameters: Vec::new(),
+        });
+        infos.push(ComponentInfo {
+            name: sc.name.clone(),
+            fmu: Arc::clone(fmu),
+            rate_source,
+        });
+        ios.push(Io { inputs, outputs });
+    }
+
+    // Connections.
+    let mut connections = Vec::with_capacity(ssd.connections.len());
+    let mut source_of: HashMap<(usize, usize), &str> = HashMap::new();
+    for c in &ssd.connections {
+        let comp = |name: &str| {
+            index
+                .get(name)
+                .copied()
+                .ok_or_else(|| LoadError::UnknownComponent {
+                    file: file.clone(),
+                    element: c.element.clone(),
+                    component: name.to_string(),
+                })
+        };
+        let (a, b) = (comp(&c.start_element)?, comp(&c.end_element)?);
+        let var = |ci: usize, name: &str| {
+            fmus[ci]
+                .model
+                .variable_index(name)
+                .ok_or_else(|| LoadError::UnknownConnector {
+                    file: file.clone(),
+                    element: c.element.clone(),
+                    component: ssd.components[ci].name.clone(),
+                    connector: name.to_string(),
+                })
+        };
+        let (va, vb) = (var(a, &c.start_connector)?, var(b, &c.end_connector)?);
+        let (ma, mb) = (&fmus[a].model, &fmus[b].model);
+        let causality_name = |cz: Causality| format!("{cz:?}").to_lowercase();
+        let (ca, cb) = (ma.variables[va].causality, mb.variables[vb].causality);
+        if ca != Causality::Output || cb != Causality::Input {
+            return Err(LoadError::Causality {
+                file: file.clone(),
+                element: c.element.clone(),
+                message: format!(
+                    "`{}.{}` is {} and `{}.{}` is {}; a connection goes from an output to an input",
+                    c.start_element,
+                    c.start_connector,
+                    causality_name(ca),
+                    c.end_element,
+                    c.end_connector,
+                    causality_name(cb)
+                ),
+            });
+        }
+        let (ta, tb) = (ma.variables[va].ty, mb.variables[vb].ty);
+        if ta != tb || ta == VarType::String {
+            return Err(LoadError::TypeMismatch {
+                file: file.clone(),
+                element: c.element.clone(),
+                message: if ta == tb {
+                    "String variables cannot be connected".into()
+                } else {
+                    format!("{} output to {} input", type_name(ta), type_name(tb))
+                },
+            });
+        }
+        let from_idx = ios[a].outputs.iter().position(|&i| i == va);
+        let to_idx = ios[b].inputs.iter().position(|&i| i == vb);
+        let (Some(from_idx), Some(to_idx)) = (from_idx, to_idx) else {
+            continue; // unreachable: causality checked above
+        };
+        if let Some(first) = source_of.insert((b, to_idx), c.element.as_str()) {
+            return Err(LoadError::DoubleConnection {
+                file: file.clone(),
+                element: c.element.clone(),
+                input: format!("{}.{}", c.end_element, c.end_connector),
+                first: first.to_string(),
+            });
+        }
+        let (ua, ub) = (&ma.variables[va].unit, &mb.variables[vb].unit);
+        if let (Some(ua), Some(ub)) = (ua, ub)
+            && ua != ub
+        {
+            warnings.push(format!(
+                "{}: {}: units differ ({ua} -> {ub}); values are passed unconverted",
+                file.display(),
+                c.element
+            ));
+        }
+        connections.push(Connection {
+            from: (a, from_idx),
+            to: (b, to_idx),
+        });
+    }
+    for (ci, comp) in components.iter().enumerate() {
+        for (ii, p) in comp.inputs.iter().enumerate() {
+            if !source_of.contains_key(&(ci, ii)) && ssd.components.len() > 1 {
+                warnings.push(format!(
+                    "{}: component `{}`: input `{}` is not connected; it keeps its start value",
+                    file.display(),
+                    comp.name,
+                    p.name
+                ));
+            }
+        }
+    }
+
+    // Parameters: .ssd component bindings, then .ssd system bindings, then --param.
+    let mut params: Vec<Vec<(usize, Value)>> = vec![Vec::new(); components.len()];
+    let mut apply =
+        |ci: usize, var: &str, value: ParamText<'_>, origin: &str| -> Result<(), LoadError> {
+            let md = &fmus[ci].model;
+            let cname = &ssd.components[ci].name;
+            let vi = md
+                .variable_index(var)
+                .ok_or_else(|| LoadError::UnknownParameter {
+                    file: file.clone(),
+                    origin: origin.to_string(),
+                    component: cname.clone(),
+                    variable: var.to_string(),
+                })?;
+            let v = &md.variables[vi];
+            let bad = |message: String| LoadError::BadParameter {
+                file: file.clone(),
+                origin: origin.to_string(),
+                target: format!("{cname}.{var}"),
+                message,
+            };
+            if !matches!(v.causality, Causality::Parameter | Causality::Input) {
+                return Err(bad(format!(
+                    "causality is {}; only parameters and inputs can be set",
+                    format!("{:?}", v.causality).to_lowercase()
+                )));
+            }
+            if v.variability == Variability::Constant {
+                return Err(bad("the variable is a constant".into()));
+            }
+            let value = value.typed(v.ty).map_err(bad)?;
+            let list = &mut params[ci];
+            list.retain(|(i, _)| *i != vi);
+            list.push((vi, value));
+            Ok(())
+        };
+    for (ci, sc) in ssd.components.iter().enumerate() {
+        for p in &sc.parameters {
+            apply(ci, &p.name, ParamText::Value(&p.value), &p.origin)?;
+        }
+    }
+    for p in &ssd.parameters {
+        let (ci, var) = split_target(&index, &p.name).ok_or_else(|| LoadError::BadParameter {
+            file: file.clone(),
+            origin: p.origin.clone(),
+            target: p.name.clone(),
+            message:
+                "a system-level parameter is named component.variable, and no component matches"
+                    .into(),
+        })?;
+        apply(ci, var, ParamText::Value(&p.value), &p.origin)?;
+    }
+    for o in overrides {
+        let origin = format!("--param {o}");
+        let full = format!("{}.{}", o.component, o.variable);
+        let (ci, var) = match index.get(o.component.as_str()) {
+            Some(&ci) => (ci, o.variable.as_str()),
+            // A single FMU: `var=value` style names with a dot are tried whole.
+            None if components.len() == 1 && fmus[0].model.variable_index(&full).is_some() => {
+                (0, full.as_str())
+            }
+            None => {
+                return Err(LoadError::UnknownParameter {
+                    file: file.clone(),
+                    origin,
+                    component: o.component.clone(),
+                    variable: o.variable.clone(),
+                });
+            }
+        };
+        apply(ci, var, ParamText::Text(&o.value), &origin)?;
+    }
+    for (ci, list) in params.into_iter().enumerate() {
+        components[ci].parameters = list
+            .into_iter()
+            .map(|(vi, v)| (port(&fmus[ci].model, vi), v))
+            .collect();
+    }
+
+    let start_time = ssd.start_time.unwrap_or(Rational::integer(0));
+    if let Some(stop) = ssd.stop_time
+        && stop_lt(stop, start_time)
+    {
+        return Err(LoadError::StopBeforeStart {
+            file: file.clone(),
+            start: start_time,
+            stop,
+        });
+    }
+
+    let system = System {
+        name: ssd.name.clone(),
+        components,
+        connections,
+        start_time,
+        stop_time: ssd.stop_time,
+    };
+    Ok((
+        Validated {
+            system,
+            components: infos,
+            warnings,
+            file: file.clone(),
+        },
+        fmus,
+    ))
+}
+
+/// `a < b` for rationals (exact, via i128 cross-multiplication).
+fn stop_lt(a: Rational, b: Rational) -> bool {
+    (a.num() as i128) * (b.den() as i128) < (b.num() as i128) * (a.den() as i128)
+}
+
+/// `comp.var` -> (component index, var), trying every dot (component names may contain dots).
+fn split_target<'a>(index: &HashMap<&str, usize>, name: &'a str) -> Option<(usize, &'a str)> {
+    name.match_indices('.')
+        .find_map(|(i, _)| index.get(&name[..i]).map(|&c| (c, &name[i + 1..])))
+}
+
+/// A parameter value before its variable's type is known.
+enum ParamText<'a> {
+    Value(&'a Value),
+    Text(&'a str),
+}
+
+impl ParamText<'_> {
+    fn typed(&self, ty: VarType) -> Result<Value, String> {
+        match (self, ty) {
+            (Self::Value(Value::Real(x)), VarType::Real) => Ok(Value::Real(*x)),
+            (Self::Value(Value::Integer(n)), VarType::Real) => Ok(Value::Real(f64::from(*n))),
+            (Self::Value(Value::Integer(n)), VarType::Integer) => Ok(Value::Integer(*n)),
+            (Self::Value(Value::Boolean(b)), VarType::Boolean) => Ok(Value::Boolean(*b)),
+            (Self::Value(Value::String(s)), VarType::String) => Ok(Value::String(s.clone())),
+            (Self::Value(v), _) => Err(format!(
+                "a {} value for a {} variable",
+                match v {
+                    Value::Real(_) => "Real",
+                    Value::Integer(_) => "Integer",
+                    Value::Boolean(_) => "Boolean",
+                    Value::String(_) => "String",
+                },
+                type_name(ty)
+            )),
+            (Self::Text(t), VarType::Real) => t
+                .parse::<f64>()
+                .ok()
+                .filter(|x| x.is_finite())
+                .map(Value::Real)
+                .ok_or_else(|| format!("`{t}` is not a finite real number")),
+            (Self::Text(t), VarType::Integer) => t
+                .parse::<i32>()
+                .map(Value::Integer)
+                .map_err(|_| format!("`{t}` is not a 32-bit integer")),
+            (Self::Text(t), VarType::Boolean) => match *t {
+                "true" | "1" => Ok(Value::Boolean(true)),
+                "false" | "0" => Ok(Value::Boolean(false)),
+                _ => Err(format!("`{t}` is not a boolean (true/false)")),
+            },
+            (Self::Text(t), VarType::String) => Ok(Value::String(t.to_string())),
+        }
+    }
+}
+
+/// The rate rules of the module doc, with the rule that decided.
+fn component_rate(
+    file: &Path,
+    sc: &SsdComponent,
+    md: &ModelDescription,
+) -> Result<(Rate, &'static str), LoadError> {
+    let bad = |message: String| LoadError::BadPeriod {
+        file: file.to_path_buf(),
+        component: sc.name.clone(),
+        message,
+    };
+    let from_float = |x: f64, text: &str, what: &str| -> Result<Rational, LoadError> {
+        if x <= 0.0 {
+            return Err(bad(format!("{what} {text} is not positive")));
+        }
+        Rational::from_f64(x, MAX_PERIOD_DEN)
+            .or_else(|_| Rational::parse(text))
+            .map_err(|e| bad(format!("{what} {text}: {e}")))
+    };
+    let (p, source) = if let Some(p) = sc.rate {
+        (p, "dc:Rate annotation")
+    } else if let Some((x, text)) = &sc.step_size_hint {
+        (
+            from_float(*x, text, "osp:StepSizeHint")?,
+            "osp:StepSizeHint",
+        )
+    } else if let Some(p) = md.period {
+        (p, "FMU vendor annotation")
+    } else if !md.co_simulation.can_handle_variable_communication_step_size {
+        let de = md.default_experiment.as_ref();
+        match de.and_then(|d| d.step_size.zip(d.step_size_text.clone())) {
+            Some((x, text)) => (
+                from_float(x, &text, "DefaultExperiment stepSize")?,
+                "DefaultExperiment stepSize",
+            ),
+            None => {
+                return Err(bad(format!(
+                    "the FMU cannot handle a variable communication step size and declares no \
+                     DefaultExperiment stepSize; give its period in the .ssd \
+                     (<ssc:Annotation type=\"{}\"><dc:Rate period=\"...\"/>)",
+                    ssp::RATE_ANNOTATION
+                )));
+            }
+        }
+    } else {
+        return Ok((Rate::Continuous, "continuous (variable step)"));
+    };
+    if p.num() <= 0 {
+        return Err(bad(format!("period {p} s ({source}) is not positive")));
+    }
+    Ok((Rate::Periodic(p), source))
+}

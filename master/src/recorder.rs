@@ -1,0 +1,439 @@
+//! Recording: which signals, and where their samples go (libcosim's observer, made small).
+//!
+//! The runner calls a [`Recorder`] with the header once, one row per output instant, and
+//! `finish` on every exit path. [`CsvRecorder`] streams FMPy-readable CSV; [`MemoryRecorder`]
+//! keeps columns for tests and plots.
+
+use std::fmt::Write as _;
+use std::fs::File;
+use std::io::{BufWriter, Write};
+use std::path::{Path, PathBuf};
+
+use crate::system::{System, VarType};
+
+/// Where a recorded value comes from.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Source {
+    /// Output `index` of the component (its value at the last communication point).
+    Output(usize),
+    /// Input `index` of the component (the value last set, or its start value).
+    Input(usize),
+}
+
+/// One recorded column.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Signal {
+    /// `comp.var`.
+    pub name: String,
+    /// Component index in the system.
+    pub component: usize,
+    /// Output or input, by index.
+    pub source: Source,
+    /// Type (integers and booleans are recorded as numbers, booleans as 0/1).
+    pub ty: VarType,
+    /// Unit, if declared.
+    pub unit: Option<String>,
+}
+
+/// A recorder failed (the file could not be written) or a signal name matched nothing.
+#[derive(Debug, thiserror::Error)]
+pub enum RecordError {
+    /// Writing the results file failed.
+    #[error("cannot write `{path}`: {source}")]
+    Io {
+        /// The file.
+        path: PathBuf,
+        /// Why.
+        source: std::io::Error,
+    },
+    /// `--signals` named something that is not there.
+    #[error(
+        "signal `{0}` matches no output or input of a component (names are comp.var; globs `*` match outputs)"
+    )]
+    NoMatch(String),
+    /// A string variable cannot be a column of numbers.
+    #[error(
+        "signal `{0}` is a string variable; only real, integer and boolean variables are recorded"
+    )]
+    StringSignal(String),
+}
+
+/// Receives the recorded samples (3 calls, in this order: start, sample*, finish).
+pub trait Recorder {
+    /// Before the first sample: the columns after `time`.
+    fn start(&mut self, signals: &[Signal]) -> Result<(), RecordError>;
+    /// One row: time, s, and one value per signal.
+    fn sample(&mut self, time: f64, values: &[f64]) -> Result<(), RecordError>;
+    /// Last call, on every exit path: flush.
+    fn finish(&mut self) -> Result<(), RecordError>;
+}
+
+/// `*` matches any run of characters; everything else (including `[`) is literal.
+pub fn glob_match(pattern: &str, text: &str) -> bool {
+    let (p, t) = (pattern.as_bytes(), text.as_bytes());
+    let (mut pi, mut ti) = (0, 0);
+    let mut star: Option<(usize, usize)> = None;
+    while ti < t.len() {
+        if pi < p.len() && p[pi] == b'*' {
+            star = Some((pi, ti));
+            pi += 1;
+        } else if pi < p.len() && p[pi] == t[ti] {
+            pi += 1;
+            ti += 1;
+        } else if let Some((sp, st)) = star {
+            pi = sp + 1;
+            ti = st + 1;
+            star = Some((sp, st + 1));
+        } else {
+            return false;
+        }
+    }
+    p[pi..].iter().all(|&c| c == b'*')
+}
+
+fn signal(system: &System, component: usize, source: Source) -> Signal {
+    let c = &system.components[component];
+    let port = match source {
+        Source::Output(i) => &c.outputs[i],
+        Source::Input(i) => &c.inputs[i],
+    };
+    Signal {
+        name: format!("{}.{}", c.name, port.name),
+        component,
+        source,
+        ty: port.ty,
+        unit: port.unit.clone(),
+    }
+}
+
+/// The signals to record: every non-string output when `patterns` is empty; otherwise, in
+/// pattern order, the outputs each glob matches (`camera.*`, `delta.theta[*]`), or the output
+/// or input an exact `comp.var` names. Duplicates are dropped; a pattern matching nothing is an
+/// error.
+pub fn select_signals(system: &System, patterns: &[String]) -> Result<Vec<Signal>, RecordError> {
+    let outputs = || {
+        system
+            .components
+            .iter()
+            .enumerate()
+            .flat_map(|(ci, c)| (0..c.outputs.len()).map(move |oi| (ci, Source::Output(oi))))
+    };
+    let mut out: Vec<Signal> = Vec::new();
+    let push = |s: Signal, out: &mut Vec<Signal>| {
+        if !out.iter().any(|o| o.name == s.name) {
+            out.push(s);
+        }
+    };
+    if patterns.is_empty() {
+        for (ci, src) in outputs() {
+            let s = signal(system, ci, src);
+            if s.ty != VarType::String {
+                push(s, &mut out);
+            }
+        }
+        return Ok(out);
+    }
+    for pat in patterns {
+        let pat = pat.trim();
+        if pat.contains('*') {
+            let mut any = false;
+            for (ci, src) in outputs() {
+                let s = signal(system, ci, src);
+                if s.ty != VarType::String && glob_match(pat, &s.name) {
+                    any = true;
+                    push(s, &mut out);
+                }
+            }
+            if !any {
+                return Err(RecordError::NoMatch(pat.to_string()));
+            }
+            continue;
+        }
+        let found = system.components.iter().enumerate().find_map(|(ci, c)| {
+            let var = pat.strip_prefix(c.name.as_str())?.strip_prefix('.')?;
+            if let Some(oi) = c.outputs.iter().position(|p| p.name == var) {
+                return Some(signal(system, ci, Source::Output(oi)));
+            }
+            let ii = c.inputs.iter().position(|p| p.name == var)?;
+            Some(signal(system, ci, Source::Input(ii)))
+        });
+        match found {
+            Some(s) if s.ty == VarType::String => {
+                return Err(RecordError::StringSignal(pat.to_string()));
+            }
+            Some(s) => push(s, &mut out),
+            None => return Err(RecordError::NoMatch(pat.to_string())),
+        }
+    }
+    Ok(out)
+}
+
+/// Appends `x` in the shortest text that parses back to the same f64 (Rust's float
+/// formatting round-trips); exponent form outside [1e-5, 1e16) to keep lines short.
+pub fn write_f64(line: &mut String, x: f64) {
+    let a = x.abs();
+    // Writing into a String cannot fail.
+    let _ = if a == 0.0 || (1e-5..1e16).contains(&a) || !a.is_finite() {
+        write!(line, "{x}")
+    } else {
+        write!(line, "{x:e}")
+    };
+}
+
+/// A CSV field, quoted when it holds a comma, quote or line break (RFC 4180): `R[1,2]`.
+fn push_field(line: &mut String, field: &str) {
+    if field.contains([',', '"', '\n', '\r']) {
+        line.push('"');
+        line.push_str(&field.replace('"', "\"\""));
+        line.push('"');
+    } else {
+        line.push_str(field);
+    }
+}
+
+/// Streams `time,comp.var,...` rows to a file. Each row is formatted whole before it is
+/// written, and the buffer is flushed by `finish` and on drop, so the file ends with
+/// complete rows on every exit path.
+#[derive(Debug)]
+pub struct CsvRecorder {
+    path: PathBuf,
+    out: BufWriter<File>,
+    line: String,
+}
+
+impl CsvRecorder {
+    /// Creates (truncates) `path`.
+    pub fn create(path: &Path) -> Result<Self, RecordError> {
+        let file = File::create(path).map_err(|source| RecordError::Io {
+            path: path.to_path_buf(),
+            source,
+        })?;
+        Ok(Self {
+            path: path.to_path_buf(),
+            out: BufWriter::with_capacity(1 << 16, file),
+            line: String::with_capacity(1024),
+        })
+    }
+
+    fn io(&self, source: std::io::Error) -> RecordError {
+        RecordError::Io {
+            path: self.path.clone(),
+            source,
+        }
+    }
+}
+
+impl Recorder for CsvRecorder {
+    fn start(&mut self, signals: &[Signal]) -> Result<(), RecordError> {
+        self.line.clear();
+        self.line.push_str("time");
+        for s in signals {
+            self.line.push(',');
+            push_field(&mut self.line, &s.name);
+        }
+        self.line.push('\n');
+        self.out
+            .write_all(self.line.as_bytes())
+            .map_err(|e| self.io(e))
+    }
+
+    fn sample(&mut self, time: f64, values: &[f64]) -> Result<(), RecordError> {
+        self.line.clear();
+        write_f64(&mut self.line, time);
+        for &v in values {
+            self.line.push(',');
+            write_f64(&mut self.line, v);
+        }
+        self.line.push('\n');
+        self.out
+            .write_all(self.line.as_bytes())
+            .map_err(|e| self.io(e))
+    }
+
+    fn finish(&mut self) -> Result<(), RecordError> {
+        self.out.flush().map_err(|e| self.io(e))
+    }
+}
+
+/// Keeps every sample in memory: `time[i]` and `columns[j][i]` for signal `j`.
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct MemoryRecorder {
+    /// The signals, as given to `start`.
+    pub signals: Vec<Signal>,
+    /// Sample times, s.
+    pub time: Vec<f64>,
+    /// One column per signal.
+    pub columns: Vec<Vec<f64>>,
+    /// Whether `finish` was called.
+    pub finished: bool,
+}
+
+impl MemoryRecorder {
+    /// The column of `name` (`comp.var`), if recorded.
+    pub fn column(&self, name: &str) -> Option<&[f64]> {
+        let j = self.signals.iter().position(|s| s.name == name)?;
+        Some(&self.columns[j])
+    }
+}
+
+impl Recorder for MemoryRecorder {
+    fn start(&mut self, signals: &[Signal]) -> Result<(), RecordError> {
+        self.signals = signals.to_vec();
+        self.columns = vec![Vec::new(); signals.len()];
+        Ok(())
+    }
+
+    fn sample(&mut self, time: f64, values: &[f64]) -> Result<(), RecordError> {
+        self.time.push(time);
+        for (c, &v) in self.columns.iter_mut().zip(values) {
+            c.push(v);
+        }
+        Ok(())
+    }
+
+    fn finish(&mut self) -> Result<(), RecordError> {
+        self.finished = true;
+        Ok(())
+    }
+}
+
+/// Sends every call to two recorders (a CSV file and memory for the plot); both are always
+/// finished, the first error is returned.
+pub struct Tee<'a>(pub &'a mut dyn Recorder, pub &'a mut dyn Recorder);
+
+impl Recorder for Tee<'_> {
+    fn start(&mut self, signals: &[Signal]) -> Result<(), RecordError> {
+        self.0.start(signals)?;
+        self.1.start(signals)
+    }
+
+    fn sample(&mut self, time: f64, values: &[f64]) -> Result<(), RecordError> {
+        self.0.sample(time, values)?;
+        self.1.sample(time, values)
+    }
+
+    fn finish(&mut self) -> Result<(), RecordError> {
+        let a = self.0.finish();
+        let b = self.1.finish();
+        a.and(b)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::rational::Rational;
+    use crate::system::{Component, Port, Rate};
+
+    fn port(name: &str, ty: VarType) -> Port {
+        Port {
+            name: name.into(),
+            vr: 0,
+            ty,
+            unit: Some("rad".into()),
+        }
+    }
+
+    fn sys() -> System {
+        let c = |name: &str| Component {
+            name: name.into(),
+            rate: Rate::Continuous,
+            inputs: vec![port("tau[1]", VarType::Real)],
+            outputs: vec![
+                port("theta[1]", VarType::Real),
+                port("theta[2]", VarType::Real),
+                port("singular", VarType::Boolean),
+                port("label", VarType::String),
+            ],
+            output_dependencies: vec![None; 4],
+            parameters: vec![],
+        };
+        System {
+            name: "s".into(),
+            components: vec![c("delta"), c("camera")],
+            connections: vec![],
+            start_time: Rational::integer(0),
+            stop_time: None,
+        }
+    }
+
+    #[test]
+    fn globs() {
+        assert!(glob_match("camera.*", "camera.u"));
+        assert!(glob_match("delta.theta[*]", "delta.theta[2]"));
+        assert!(!glob_match("delta.theta[*]", "delta.dtheta[2]"));
+        assert!(glob_match("*.y", "a.y") && !glob_match("*.y", "a.yy"));
+        assert!(glob_match("a*b*c", "aXXbYc") && !glob_match("a*b*c", "aXXbY"));
+    }
+
+    #[test]
+    fn selection_by_default_glob_and_exact_name() {
+        let s = sys();
+        let names = |v: Vec<Signal>| v.into_iter().map(|s| s.name).collect::<Vec<_>>();
+        assert_eq!(
+            names(select_signals(&s, &[]).unwrap()),
+            [
+                "delta.theta[1]",
+                "delta.theta[2]",
+                "delta.singular",
+                "camera.theta[1]",
+                "camera.theta[2]",
+                "camera.singular"
+            ]
+        );
+        let pats = ["camera.theta[*]", "delta.tau[1]", "camera.theta[1]"].map(String::from);
+        assert_eq!(
+            names(select_signals(&s, &pats).unwrap()),
+            ["camera.theta[1]", "camera.theta[2]", "delta.tau[1]"]
+        );
+        let e = select_signals(&s, &["ball.*".into()]).unwrap_err();
+        assert!(e.to_string().contains("`ball.*`"), "{e}");
+        let e = select_signals(&s, &["delta.nope".into()]).unwrap_err();
+        assert!(e.to_string().contains("`delta.nope`"), "{e}");
+        assert!(matches!(
+            select_signals(&s, &["delta.label".into()]),
+            Err(RecordError::StringSignal(_))
+        ));
+    }
+
+    #[test]
+    fn floats_round_trip_and_csv_is_complete() {
+        for x in [
+            0.1,
+            1.0 / 3.0,
+            1e-300,
+            -2.5e20,
+            1.0 / 120.0,
+            123456.789,
+            f64::MIN_POSITIVE,
+        ] {
+            let mut s = String::new();
+            write_f64(&mut s, x);
+            assert_eq!(s.parse::<f64>().unwrap().to_bits(), x.to_bits(), "{s}");
+        }
+        let mut s = String::new();
+        write_f64(&mut s, 1.0);
+        assert_eq!(s, "1");
+        let dir = std::env::temp_dir().join(format!("mrsim-rec-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        let path = dir.join("r.csv");
+        let sigs = select_signals(&sys(), &["delta.*".into()]).unwrap();
+        {
+            let mut r = CsvRecorder::create(&path).unwrap();
+            r.start(&sigs).unwrap();
+            r.sample(0.0, &[1.5, -0.25, 1.0]).unwrap();
+            r.sample(1.0 / 120.0, &[2.0, 3.0, 0.0]).unwrap();
+            // Dropped without finish: still flushed.
+        }
+        let text = std::fs::read_to_string(&path).unwrap();
+        assert_eq!(
+            text,
+            "time,delta.theta[1],delta.theta[2],delta.singular\n0,1.5,-0.25,1\n\
+             0.008333333333333333,2,3,0\n"
+        );
+        let mut line = String::new();
+        push_field(&mut line, "rb.R[1,2]");
+        assert_eq!(line, "\"rb.R[1,2]\"");
+        std::fs::remove_dir_all(&dir).unwrap();
+    }
+}

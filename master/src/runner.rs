@@ -1,0 +1,1116 @@
+//! The execution: owns the tick counter and drives the units per the [`Schedule`]
+//! (architecture.md, "mrsim", steps 1-5; libcosim's execution, made small).
+//!
+//! Every buffer (value references, values, source slots) is built once in [`Runner::new`];
+//! an event only copies values between them and calls the units, so the hot loop does not
+//! allocate.
+
+use std::time::{Duration, Instant};
+
+use crate::recorder::{RecordError, Recorder, Signal, Source};
+use crate::schedule::{Algorithm, Schedule};
+use crate::system::{System, Value, VarType};
+use crate::unit::{Status, Unit, UnitError};
+
+/// Why a run stopped early.
+#[derive(Debug, thiserror::Error)]
+pub enum RunError {
+    /// A unit call failed (component, function, time inside).
+    #[error(transparent)]
+    Unit(#[from] UnitError),
+    /// The recorder could not write.
+    #[error(transparent)]
+    Record(#[from] RecordError),
+    /// The units handed in do not match the system.
+    #[error("{0}")]
+    Setup(String),
+}
+
+/// Options that do not change the results.
+#[derive(Default)]
+pub struct RunOptions<'a> {
+    /// Pace the run so that simulated time does not run ahead of wall-clock time.
+    pub realtime: bool,
+    /// Called at every recorded instant with (time s, fraction of the run done).
+    pub progress: Option<&'a mut dyn FnMut(f64, f64)>,
+}
+
+/// What a finished run did.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub struct RunStats {
+    /// Event instants visited.
+    pub events: u64,
+    /// `do_step` calls.
+    pub steps: u64,
+    /// Rows recorded.
+    pub samples: u64,
+}
+
+/// Values of one type moved into a unit in one call: value references, values, and for each
+/// value the slot of the output it comes from.
+#[derive(Debug, Default)]
+struct Batch<T> {
+    vrs: Vec<u32>,
+    vals: Vec<T>,
+    src: Vec<usize>,
+}
+
+impl<T: Copy> Batch<T> {
+    fn fill(&mut self, store: &[T]) {
+        for (v, &s) in self.vals.iter_mut().zip(&self.src) {
+            *v = store[s];
+        }
+    }
+}
+
+/// The three typed batches of one set of inputs.
+#[derive(Debug, Default)]
+struct Inputs {
+    real: Batch<f64>,
+    int: Batch<i32>,
+    boolean: Batch<bool>,
+}
+
+impl Inputs {
+    fn set(&mut self, unit: &mut dyn Unit, store: &Store) -> Result<(), UnitError> {
+        self.real.fill(&store.real);
+        self.int.fill(&store.int);
+        self.boolean.fill(&store.boolean);
+        if !self.real.vrs.is_empty() {
+            unit.set_real(&self.real.vrs, &self.real.vals)?;
+        }
+        if !self.int.vrs.is_empty() {
+            unit.set_integer(&self.int.vrs, &self.int.vals)?;
+        }
+        if !self.boolean.vrs.is_empty() {
+            unit.set_boolean(&self.boolean.vrs, &self.boolean.vals)?;
+        }
+        Ok(())
+    }
+}
+
+/// Latest output values of every component, by type; each component owns a contiguous range.
+#[derive(Debug, Default)]
+struct Store {
+    real: Vec<f64>,
+    int: Vec<i32>,
+    boolean: Vec<bool>,
+}
+
+/// The output value references of one component and where its values live in the store.
+#[derive(Debug, Default)]
+struct Outputs {
+    real: (Vec<u32>, usize),
+    int: (Vec<u32>, usize),
+    boolean: (Vec<u32>, usize),
+}
+
+/// Where a recorded value is read from.
+#[derive(Debug, Clone, Copy)]
+enum Slot {
+    Real(usize),
+    Int(usize),
+    Bool(usize),
+    /// Connected input: (component, batch, index) of its `all` batch.
+    InReal(usize, usize),
+    InInt(usize, usize),
+    InBool(usize, usize),
+    /// Unconnected input: read once after initialisation.
+    Const(usize),
+    /// A string variable: not a number.
+    Nan,
+}
+
+#[derive(Debug)]
+struct Comp {
+    name: String,
+    outputs: Outputs,
+    /// Every connected input: set after all outputs are read (step 3).
+    all: Inputs,
+}
+
+/// Output value references of one visit and the store slots their values go to.
+#[derive(Debug, Default)]
+struct Reads<T> {
+    vrs: Vec<u32>,
+    slots: Vec<usize>,
+    scratch: Vec<T>,
+}
+
+impl<T: Copy> Reads<T> {
+    fn push(&mut self, vr: u32, slot: usize, zero: T) {
+        self.vrs.push(vr);
+        self.slots.push(slot);
+        self.scratch.push(zero);
+    }
+
+    fn scatter(&self, store: &mut [T]) {
+        for (&slot, &v) in self.slots.iter().zip(&self.scratch) {
+            store[slot] = v;
+        }
+    }
+}
+
+/// One visit of step 1 (see [`crate::schedule::Visit`]): inputs to set, outputs to read.
+#[derive(Debug)]
+struct VisitBatch {
+    component: usize,
+    inputs: Inputs,
+    real: Reads<f64>,
+    int: Reads<i32>,
+    boolean: Reads<bool>,
+}
+
+/// A prepared run of one system: buffers sized once, then [`Runner::run`].
+pub struct Runner<'s> {
+    system: &'s System,
+    schedule: &'s Schedule,
+    comps: Vec<Comp>,
+    store: Store,
+    signals: Vec<Signal>,
+    slots: Vec<Slot>,
+    /// Unconnected recorded inputs: (component, vr, type) and their values.
+    consts: Vec<(usize, u32, VarType)>,
+    const_vals: Vec<f64>,
+    row: Vec<f64>,
+    visits: Vec<VisitBatch>,
+    active: Vec<usize>,
+    is_active: Vec<bool>,
+    stats: RunStats,
+}
+
+/// Fills in what the runner knows better than the unit: the simulation time of the call, and
+/// the component when the unit left it empty.
+fn at(mut e: UnitError, component: &str, time: f64) -> UnitError {
+    e.time = time;
+    if e.component.is_empty() {
+        e.component = component.to_string();
+    }
+    e
+}
+
+impl<'s> Runner<'s> {
+    /// Prepares the buffers for `system` run per `schedule`, recording `signals`.
+    pub fn new(system: &'s System, schedule: &'s Schedule, signals: &[Signal]) -> Self {
+        let mut store = Store::default();
+        let mut comps = Vec::with_capacity(system.components.len());
+        // Output slot of (component, output index) in its type's store.
+        let mut out_slot: Vec<Vec<usize>> = Vec::with_capacity(system.components.len());
+        for c in &system.components {
+            let mut o = Outputs {
+                real: (Vec::new(), store.real.len()),
+                int: (Vec::new(), store.int.len()),
+                boolean: (Vec::new(), store.boolean.len()),
+            };
+            let mut slots = Vec::with_capacity(c.outputs.len());
+            for p in &c.outputs {
+                let slot = match p.ty {
+                    VarType::Real => {
+                        o.real.0.push(p.vr);
+                        store.real.push(0.0);
+                        store.real.len() - 1
+                    }
+                    VarType::Integer => {
+                        o.int.0.push(p.vr);
+                        store.int.push(0);
+                        store.int.len() - 1
+                    }
+                    VarType::Boolean => {
+                        o.boolean.0.push(p.vr);
+                        store.boolean.push(false);
+                        store.boolean.len() - 1
+                    }
+                    // Strings are never connected or recorded.
+                    VarType::String => usize::MAX,
+                };
+                slots.push(slot);
+            }
+            out_slot.push(slots);
+            comps.push(Comp {
+                name: c.name.clone(),
+                outputs: o,
+                all: Inputs::default(),
+            });
+        }
+        // Per input (component, input index): its position in the `all` batch of its type.
+        let mut in_slot: Vec<Vec<Option<usize>>> = system
+            .components
+            .iter()
+            .map(|c| vec![None; c.inputs.len()])
+            .collect();
+        for conn in &system.connections {
+            let (dst, input) = conn.to;
+            let port = &system.components[dst].inputs[input];
+            let src = out_slot[conn.from.0][conn.from.1];
+            let all = &mut comps[dst].all;
+            in_slot[dst][input] = match port.ty {
+                VarType::Real => Some(push(&mut all.real, port.vr, src, 0.0)),
+                VarType::Integer => Some(push(&mut all.int, port.vr, src, 0)),
+                VarType::Boolean => Some(push(&mut all.boolean, port.vr, src, false)),
+                VarType::String => None,
+            };
+        }
+        // Step 1, port by port: each visit sets its connected inputs, then reads its outputs.
+        let visits = schedule
+            .visits
+            .iter()
+            .map(|v| {
+                let comp = &system.components[v.component];
+                let mut b = VisitBatch {
+                    component: v.component,
+                    inputs: Inputs::default(),
+                    real: Reads::default(),
+                    int: Reads::default(),
+                    boolean: Reads::default(),
+                };
+                for conn in system
+                    .connections
+                    .iter()
+                    .filter(|c| c.to.0 == v.component && v.inputs.contains(&c.to.1))
+                {
+                    let port = &comp.inputs[conn.to.1];
+                    let src = out_slot[conn.from.0][conn.from.1];
+                    match port.ty {
+                        VarType::Real => _ = push(&mut b.inputs.real, port.vr, src, 0.0),
+                        VarType::Integer => _ = push(&mut b.inputs.int, port.vr, src, 0),
+                        VarType::Boolean => _ = push(&mut b.inputs.boolean, port.vr, src, false),
+                        VarType::String => {}
+                    }
+                }
+                for &o in &v.outputs {
+                    let port = &comp.outputs[o];
+                    let slot = out_slot[v.component][o];
+                    match port.ty {
+                        VarType::Real => b.real.push(port.vr, slot, 0.0),
+                        VarType::Integer => b.int.push(port.vr, slot, 0),
+                        VarType::Boolean => b.boolean.push(port.vr, slot, false),
+                        VarType::String => {}
+                    }
+                }
+                b
+            })
+            .collect();
+        let mut consts = Vec::new();
+        let slots = signals
+            .iter()
+            .map(|s| {
+                let c = &system.components[s.component];
+                if s.ty == VarType::String {
+                    return Slot::Nan;
+                }
+                match s.source {
+                    Source::Output(o) => match s.ty {
+                        VarType::Integer => Slot::Int(out_slot[s.component][o]),
+                        VarType::Boolean => Slot::Bool(out_slot[s.component][o]),
+                        _ => Slot::Real(out_slot[s.component][o]),
+                    },
+                    Source::Input(i) => match (in_slot[s.component][i], s.ty) {
+                        (Some(p), VarType::Integer) => Slot::InInt(s.component, p),
+                        (Some(p), VarType::Boolean) => Slot::InBool(s.component, p),
+                        (Some(p), _) => Slot::InReal(s.component, p),
+                        (None, ty) => {
+                            consts.push((s.component, c.inputs[i].vr, ty));
+                            Slot::Const(consts.len() - 1)
+                        }
+                    },
+                }
+            })
+            .collect();
+        Self {
+            system,
+            schedule,
+            comps,
+            store,
+            signals: signals.to_vec(),
+            slots,
+            const_vals: vec![0.0; consts.len()],
+            consts,
+            row: vec![0.0; signals.len()],
+            visits,
+            active: Vec::with_capacity(system.components.len()),
+            is_active: vec![false; system.components.len()],
+            stats: RunStats::default(),
+        }
+    }
+
+    /// Runs from start to stop: parameters, initialisation, the events, terminate. The recorder
+    /// is started first and finished on every exit path, so the rows written stay valid. On a
+    /// unit error the run stops and the error names the component, function and time.
+    pub fn run(
+        &mut self,
+        units: &mut [Box<dyn Unit>],
+        recorder: &mut dyn Recorder,
+        mut options: RunOptions<'_>,
+    ) -> Result<RunStats, RunError> {
+        if units.len() != self.comps.len() {
+            return Err(RunError::Setup(format!(
+                "{} units for the {} components of system `{}`",
+                units.len(),
+                self.comps.len(),
+                self.system.name
+            )));
+        }
+        let result = recorder
+            .start(&self.signals)
+            .map_err(RunError::from)
+            .and_then(|()| self.simulate(units, recorder, &mut options));
+        let finished = recorder.finish();
+        let stats = result?;
+        finished?;
+        Ok(stats)
+    }
+
+    fn simulate(
+        &mut self,
+        units: &mut [Box<dyn Unit>],
+        recorder: &mut dyn Recorder,
+        options: &mut RunOptions<'_>,
+    ) -> Result<RunStats, RunError> {
+        self.initialize(units)?;
+        let sched = self.schedule;
+        let wall0 = Instant::now();
+        let total = sched.stop_ticks as f64;
+        let mut k = 0u64;
+        loop {
+            let t = sched.time(k);
+            if options.realtime {
+                let ahead =
+                    Duration::from_secs_f64(sched.duration(k)).saturating_sub(wall0.elapsed());
+                if ahead > Duration::from_micros(500) {
+                    std::thread::sleep(ahead);
+                }
+            }
+            match sched.algorithm {
+                Algorithm::SampleHold => self.sample_hold(units, k, t)?,
+                Algorithm::Jacobi => self.jacobi(units, k, t)?,
+            }
+            self.stats.events += 1;
+            if sched.is_output(k) {
+                self.record(recorder, t)?;
+                if let Some(p) = options.progress.as_mut() {
+                    p(t, k as f64 / total);
+                }
+            }
+            match sched.next_event(k) {
+                Some(next) => k = next,
+                None => break,
+            }
+        }
+        let t = sched.time(sched.stop_ticks);
+        for (unit, c) in units.iter_mut().zip(&self.comps) {
+            unit.terminate().map_err(|e| at(e, &c.name, t))?;
+        }
+        Ok(self.stats)
+    }
+
+    /// Parameters, enter initialisation, outputs propagated in visit order (steps 1 and 3 at
+    /// the start time) so initial outputs are consistent, exit initialisation.
+    fn initialize(&mut self, units: &mut [Box<dyn Unit>]) -> Result<(), RunError> {
+        let sched = self.schedule;
+        let t0 = sched.time(0);
+        let stop = sched.time(sched.stop_ticks);
+        for (i, unit) in units.iter_mut().enumerate() {
+            let comp = &self.system.components[i];
+            for (port, value) in &comp.parameters {
+                let vr = [port.vr];
+                let r = match value {
+                    Value::Real(v) => unit.set_real(&vr, &[*v]),
+                    Value::Integer(v) => unit.set_integer(&vr, &[*v]),
+                    Value::Boolean(v) => unit.set_boolean(&vr, &[*v]),
+                    Value::String(_) => Err(UnitError {
+                        component: comp.name.clone(),
+                        function: "fmi2SetString",
+                        time: t0,
+                        status: Status::Import,
+                        message: format!(
+                            "parameter `{}` is a string; mrsim sets only real, integer and \
+                             boolean parameters",
+                            port.name
+                        ),
+                    }),
+                };
+                r.map_err(|e| at(e, &comp.name, t0))?;
+            }
+            unit.enter_initialization(t0, Some(stop))
+                .map_err(|e| at(e, &comp.name, t0))?;
+        }
+        for i in 0..units.len() {
+            self.read_outputs(units, i, t0)?;
+        }
+        self.is_active.iter_mut().for_each(|a| *a = true);
+        self.visit(units, t0)?;
+        for (unit, c) in units.iter_mut().zip(&mut self.comps) {
+            c.all
+                .set(unit.as_mut(), &self.store)
+                .map_err(|e| at(e, &c.name, t0))?;
+        }
+        for (unit, c) in units.iter_mut().zip(&self.comps) {
+            unit.exit_initialization().map_err(|e| at(e, &c.name, t0))?;
+        }
+        for (j, &(comp, vr, ty)) in self.consts.iter().enumerate() {
+            let unit = units[comp].as_mut();
+            let name = &self.comps[comp].name;
+            self.const_vals[j] = match ty {
+                VarType::Integer => {
+                    let mut v = [0];
+                    unit.get_integer(&[vr], &mut v)
+                        .map_err(|e| at(e, name, t0))?;
+                    f64::from(v[0])
+                }
+                VarType::Boolean => {
+                    let mut v = [false];
+                    unit.get_boolean(&[vr], &mut v)
+                        .map_err(|e| at(e, name, t0))?;
+                    f64::from(u8::from(v[0]))
+                }
+                _ => {
+                    let mut v = [0.0];
+                    unit.get_real(&[vr], &mut v).map_err(|e| at(e, name, t0))?;
+                    v[0]
+                }
+            };
+        }
+        Ok(())
+    }
+
+    /// Reads every output of component `i` into the store.
+    fn read_outputs(
+        &mut self,
+        units: &mut [Box<dyn Unit>],
+        i: usize,
+        t: f64,
+    ) -> Result<(), RunError> {
+        let o = &self.comps[i].outputs;
+        let unit = units[i].as_mut();
+        let err = |e| at(e, &self.comps[i].name, t);
+        if !o.real.0.is_empty() {
+            let r = o.real.1..o.real.1 + o.real.0.len();
+            unit.get_real(&o.real.0, &mut self.store.real[r])
+                .map_err(err)?;
+        }
+        if !o.int.0.is_empty() {
+            let r = o.int.1..o.int.1 + o.int.0.len();
+            unit.get_integer(&o.int.0, &mut self.store.int[r])
+                .map_err(err)?;
+        }
+        if !o.boolean.0.is_empty() {
+            let r = o.boolean.1..o.boolean.1 + o.boolean.0.len();
+            unit.get_boolean(&o.boolean.0, &mut self.store.boolean[r])
+                .map_err(err)?;
+        }
+        Ok(())
+    }
+
+    /// The components at a communication point at tick `k`, in visit order.
+    fn collect_active(&mut self, k: u64) {
+        let sched = self.schedule;
+        self.active.clear();
+        for &c in &sched.order {
+            let on = sched.takes_part(c, k);
+            self.is_active[c] = on;
+            if on {
+                self.active.push(c);
+            }
+        }
+    }
+
+    /// Step 1 for the active components: the visits in feedthrough order, each setting the
+    /// inputs its outputs depend on from the current values of their sources, then reading
+    /// those outputs.
+    fn visit(&mut self, units: &mut [Box<dyn Unit>], t: f64) -> Result<(), RunError> {
+        for v in &mut self.visits {
+            if !self.is_active[v.component] {
+                continue;
+            }
+            let unit = units[v.component].as_mut();
+            let name = &self.comps[v.component].name;
+            let err = |e| at(e, name, t);
+            v.inputs.set(unit, &self.store).map_err(err)?;
+            if !v.real.vrs.is_empty() {
+                unit.get_real(&v.real.vrs, &mut v.real.scratch)
+                    .map_err(err)?;
+                v.real.scatter(&mut self.store.real);
+            }
+            if !v.int.vrs.is_empty() {
+                unit.get_integer(&v.int.vrs, &mut v.int.scratch)
+                    .map_err(err)?;
+                v.int.scatter(&mut self.store.int);
+            }
+            if !v.boolean.vrs.is_empty() {
+                unit.get_boolean(&v.boolean.vrs, &mut v.boolean.scratch)
+                    .map_err(err)?;
+                v.boolean.scatter(&mut self.store.boolean);
+            }
+        }
+        Ok(())
+    }
+
+    /// One instant of sample-and-hold (architecture.md, steps 1-4).
+    fn sample_hold(&mut self, units: &mut [Box<dyn Unit>], k: u64, t: f64) -> Result<(), RunError> {
+        self.collect_active(k);
+        // 1. outputs, in feedthrough order: an output is read after the inputs it depends on.
+        self.visit(units, t)?;
+        // 3. inputs from the final values at t; 4. step.
+        self.set_all_inputs(units, t)?;
+        self.step_active(units, k, t)
+    }
+
+    /// One instant of jacobi: all outputs, then all inputs, then all steps.
+    fn jacobi(&mut self, units: &mut [Box<dyn Unit>], k: u64, t: f64) -> Result<(), RunError> {
+        self.collect_active(k);
+        for n in 0..self.active.len() {
+            self.read_outputs(units, self.active[n], t)?;
+        }
+        self.set_all_inputs(units, t)?;
+        self.step_active(units, k, t)
+    }
+
+    fn set_all_inputs(&mut self, units: &mut [Box<dyn Unit>], t: f64) -> Result<(), RunError> {
+        for &i in &self.active {
+            let c = &mut self.comps[i];
+            c.all
+                .set(units[i].as_mut(), &self.store)
+                .map_err(|e| at(e, &c.name, t))?;
+        }
+        Ok(())
+    }
+
+    /// Steps each active component to its next communication point (periodic: one period;
+    /// continuous: the next event it takes part in); none steps beyond the stop.
+    fn step_active(&mut self, units: &mut [Box<dyn Unit>], k: u64, t: f64) -> Result<(), RunError> {
+        let sched = self.schedule;
+        for &i in &self.active {
+            let next = sched.next_part(i, k);
+            if next > sched.stop_ticks {
+                continue;
+            }
+            units[i]
+                .do_step(t, sched.duration(next - k))
+                .map_err(|e| at(e, &self.comps[i].name, t))?;
+            self.stats.steps += 1;
+        }
+        Ok(())
+    }
+
+    fn record(&mut self, recorder: &mut dyn Recorder, t: f64) -> Result<(), RunError> {
+        for (v, slot) in self.row.iter_mut().zip(&self.slots) {
+            *v = match *slot {
+                Slot::Real(s) => self.store.real[s],
+                Slot::Int(s) => f64::from(self.store.int[s]),
+                Slot::Bool(s) => f64::from(u8::from(self.store.boolean[s])),
+                Slot::InReal(c, p) => self.comps[c].all.real.vals[p],
+                Slot::InInt(c, p) => f64::from(self.comps[c].all.int.vals[p]),
+                Slot::InBool(c, p) => f64::from(u8::from(self.comps[c].all.boolean.vals[p])),
+                Slot::Const(j) => self.const_vals[j],
+                Slot::Nan => f64::NAN,
+            };
+        }
+        recorder.sample(t, &self.row)?;
+        self.stats.samples += 1;
+        Ok(())
+    }
+}
+
+/// Appends one value to a batch; returns its position.
+fn push<T>(b: &mut Batch<T>, vr: u32, src: usize, zero: T) -> usize {
+    b.vrs.push(vr);
+    b.vals.push(zero);
+    b.src.push(src);
+    b.vrs.len() - 1
+}
+
+#[cfg(test)]
+mod tests {
+    //! The runner against closure-built mock units (libcosim's mock_slave), no FMU file.
+    use super::*;
+    use crate::rational::Rational;
+    use crate::recorder::{CsvRecorder, MemoryRecorder, select_signals};
+    use crate::system::{Component, Connection, Port, Rate};
+    use std::cell::RefCell;
+    use std::rc::Rc;
+
+    type Outputs = Box<dyn Fn(&[f64], &[f64]) -> Vec<f64>>;
+    type Step = Box<dyn FnMut(f64, f64, &[f64], &mut [f64]) -> Result<(), String>>;
+    /// Calls seen by every mock: (component, function, t, h, inputs at the call).
+    type Log = Rc<RefCell<Vec<(String, &'static str, f64, f64, Vec<f64>)>>>;
+
+    /// Inputs are vr 0.., outputs vr 100..; `outputs(u, x)` is evaluated at every get, so an
+    /// output that reads `u` has direct feedthrough.
+    struct Mock {
+        name: String,
+        u: Vec<f64>,
+        x: Vec<f64>,
+        outputs: Outputs,
+        step: Step,
+        log: Log,
+    }
+
+    impl Mock {
+        fn err(&self, function: &'static str, t: f64, message: String) -> UnitError {
+            UnitError {
+                component: self.name.clone(),
+                function,
+                time: t,
+                status: Status::Error,
+                message,
+            }
+        }
+    }
+
+    impl Unit for Mock {
+        fn enter_initialization(&mut self, _: f64, _: Option<f64>) -> Result<(), UnitError> {
+            Ok(())
+        }
+        fn exit_initialization(&mut self) -> Result<(), UnitError> {
+            Ok(())
+        }
+        fn get_real(&mut self, vrs: &[u32], out: &mut [f64]) -> Result<(), UnitError> {
+            let y = (self.outputs)(&self.u, &self.x);
+            for (o, &vr) in out.iter_mut().zip(vrs) {
+                *o = if vr >= 100 {
+                    y[vr as usize - 100]
+                } else {
+                    self.u[vr as usize]
+                };
+            }
+            Ok(())
+        }
+        fn set_real(&mut self, vrs: &[u32], values: &[f64]) -> Result<(), UnitError> {
+            for (&vr, &v) in vrs.iter().zip(values) {
+                match vr {
+                    0..100 => self.u[vr as usize] = v,
+                    // Parameters: vr 200.. set the initial state.
+                    _ => self.x[vr as usize - 200] = v,
+                }
+            }
+            Ok(())
+        }
+        fn get_integer(&mut self, _: &[u32], _: &mut [i32]) -> Result<(), UnitError> {
+            Ok(())
+        }
+        fn set_integer(&mut self, _: &[u32], _: &[i32]) -> Result<(), UnitError> {
+            Ok(())
+        }
+        fn get_boolean(&mut self, _: &[u32], _: &mut [bool]) -> Result<(), UnitError> {
+            Ok(())
+        }
+        fn set_boolean(&mut self, _: &[u32], _: &[bool]) -> Result<(), UnitError> {
+            Ok(())
+        }
+        fn do_step(&mut self, t: f64, h: f64) -> Result<(), UnitError> {
+            self.log
+                .borrow_mut()
+                .push((self.name.clone(), "fmi2DoStep", t, h, self.u.clone()));
+            (self.step)(t, h, &self.u, &mut self.x).map_err(|m| self.err("fmi2DoStep", t, m))
+        }
+        fn terminate(&mut self) -> Result<(), UnitError> {
+            Ok(())
+        }
+    }
+
+    fn port(name: &str, vr: u32) -> Port {
+        Port {
+            name: name.into(),
+            vr,
+            ty: VarType::Real,
+            unit: None,
+        }
+    }
+
+    /// A component spec: name, rate, input count, output count, dependencies per output,
+    /// state size, outputs and step closures.
+    struct Spec {
+        name: &'static str,
+        rate: Rate,
+        inputs: usize,
+        deps: Vec<Option<Vec<usize>>>,
+        x0: Vec<f64>,
+        outputs: Outputs,
+        step: Step,
+    }
+
+    type Link = ((usize, usize), (usize, usize));
+
+    fn build(specs: Vec<Spec>, links: &[Link], log: &Log) -> (System, Vec<Box<dyn Unit>>) {
+        let mut comps = Vec::new();
+        let mut units: Vec<Box<dyn Unit>> = Vec::new();
+        for s in specs {
+            comps.push(Component {
+                name: s.name.into(),
+                rate: s.rate,
+                inputs: (0..s.inputs)
+                    .map(|i| port(&format!("u{i}"), i as u32))
+                    .collect(),
+                outputs: (0..s.deps.len())
+                    .map(|i| port(&format!("y{i}"), 100 + i as u32))
+                    .collect(),
+                output_dependencies: s.deps,
+                parameters: vec![],
+            });
+            units.push(Box::new(Mock {
+                name: s.name.into(),
+                u: vec![0.0; s.inputs],
+                x: s.x0,
+                outputs: s.outputs,
+                step: s.step,
+                log: log.clone(),
+            }));
+        }
+        let sys = System {
+            name: "mock".into(),
+            components: comps,
+            connections: links
+                .iter()
+                .map(|&(from, to)| Connection { from, to })
+                .collect(),
+            start_time: Rational::integer(0),
+            stop_time: None,
+        };
+        (sys, units)
+    }
+
+    fn r(n: i64, d: i64) -> Rational {
+        Rational::new(n, d).unwrap()
+    }
+
+    /// Output y0 = state x0; each step sets x0 to the step's end time (no feedthrough).
+    fn clock(name: &'static str, rate: Rate) -> Spec {
+        Spec {
+            name,
+            rate,
+            inputs: 1,
+            deps: vec![Some(vec![])],
+            x0: vec![0.0],
+            outputs: Box::new(|_, x| vec![x[0]]),
+            step: Box::new(|t, h, _, x| {
+                x[0] = t + h;
+                Ok(())
+            }),
+        }
+    }
+
+    fn run_mem(
+        sys: &System,
+        units: &mut [Box<dyn Unit>],
+        out: Rational,
+        stop: Rational,
+        alg: Algorithm,
+    ) -> Result<MemoryRecorder, Box<(RunError, MemoryRecorder)>> {
+        let sched = Schedule::new(sys, out, stop, alg).unwrap();
+        let signals = select_signals(sys, &[]).unwrap();
+        let mut rec = MemoryRecorder::default();
+        let mut runner = Runner::new(sys, &sched, &signals);
+        match runner.run(units, &mut rec, RunOptions::default()) {
+            Ok(_) => Ok(rec),
+            Err(e) => Err(Box::new((e, rec))),
+        }
+    }
+
+    #[test]
+    fn two_unit_chain_matches_the_discrete_solution() {
+        // a: y = time of its last communication point; b: x += h * u (forward Euler).
+        let log = Log::default();
+        let integ = Spec {
+            name: "b",
+            rate: Rate::Periodic(r(1, 10)),
+            inputs: 1,
+            deps: vec![Some(vec![])],
+            x0: vec![0.0],
+            outputs: Box::new(|_, x| vec![x[0]]),
+            step: Box::new(|_, h, u, x| {
+                x[0] += h * u[0];
+                Ok(())
+            }),
+        };
+        let (sys, mut units) = build(
+            vec![clock("a", Rate::Periodic(r(1, 10))), integ],
+            &[((0, 0), (1, 0))],
+            &log,
+        );
+        let rec = run_mem(
+            &sys,
+            &mut units,
+            r(1, 10),
+            Rational::integer(2),
+            Algorithm::SampleHold,
+        )
+        .unwrap();
+        assert!(rec.finished);
+        assert_eq!(rec.time.len(), 21);
+        let b = rec.column("b.y0").unwrap();
+        for (n, &y) in b.iter().enumerate() {
+            // x_n = h^2 n (n - 1) / 2
+            let exact = 0.01 * (n * n.saturating_sub(1)) as f64 / 2.0;
+            assert!((y - exact).abs() < 1e-12, "n = {n}: {y} vs {exact}");
+        }
+        assert_eq!(rec.time[3].to_bits(), 0.3f64.to_bits());
+    }
+
+    #[test]
+    fn slow_unit_samples_the_fast_one_at_exact_multiples_of_1_120() {
+        let log = Log::default();
+        // fast: y0 = number of steps taken (exact), at 1/2000 s.
+        let fast = Spec {
+            name: "fast",
+            rate: Rate::Periodic(r(1, 2000)),
+            inputs: 1,
+            deps: vec![Some(vec![])],
+            x0: vec![0.0],
+            outputs: Box::new(|_, x| vec![x[0]]),
+            step: Box::new(|_, _, _, x| {
+                x[0] += 1.0;
+                Ok(())
+            }),
+        };
+        let (sys, mut units) = build(
+            vec![fast, clock("slow", Rate::Periodic(r(1, 120)))],
+            &[((0, 0), (1, 0)), ((1, 0), (0, 0))],
+            &log,
+        );
+        run_mem(
+            &sys,
+            &mut units,
+            r(1, 120),
+            Rational::integer(1),
+            Algorithm::SampleHold,
+        )
+        .unwrap();
+        let log = log.borrow();
+        let slow: Vec<_> = log.iter().filter(|e| e.0 == "slow").collect();
+        assert_eq!(slow.len(), 120);
+        for (k, (_, _, t, h, u)) in slow.iter().enumerate() {
+            assert_eq!(t.to_bits(), (k as f64 / 120.0).to_bits(), "k = {k}");
+            assert_eq!(h.to_bits(), (1.0f64 / 120.0).to_bits());
+            // The fast unit's output held from its last point at or before k/120.
+            assert_eq!(u[0], (50 * k / 3) as f64, "k = {k}");
+        }
+        let fast_steps = log.iter().filter(|e| e.0 == "fast").count();
+        assert_eq!(fast_steps, 2000);
+    }
+
+    /// a: y = time (no feedthrough); b: y = 2 u (declared feedthrough).
+    fn feedthrough_pair(log: &Log) -> (System, Vec<Box<dyn Unit>>) {
+        let double = Spec {
+            name: "b",
+            rate: Rate::Periodic(r(1, 10)),
+            inputs: 1,
+            deps: vec![Some(vec![0])],
+            x0: vec![],
+            outputs: Box::new(|u, _| vec![2.0 * u[0]]),
+            step: Box::new(|_, _, _, _| Ok(())),
+        };
+        let mut a = clock("a", Rate::Periodic(r(1, 10)));
+        a.x0 = vec![5.0];
+        a.step = Box::new(|t, h, _, x| {
+            x[0] = 5.0 + t + h;
+            Ok(())
+        });
+        // Listed b first so the file order is not the visit order.
+        build(vec![double, a], &[((1, 0), (0, 0))], log)
+    }
+
+    #[test]
+    fn jacobi_lags_sample_hold_by_exactly_one_step() {
+        let log = Log::default();
+        let (sys, mut units) = feedthrough_pair(&log);
+        let sh = run_mem(
+            &sys,
+            &mut units,
+            r(1, 10),
+            Rational::integer(1),
+            Algorithm::SampleHold,
+        )
+        .unwrap();
+        let (sys, mut units) = feedthrough_pair(&log);
+        let ja = run_mem(
+            &sys,
+            &mut units,
+            r(1, 10),
+            Rational::integer(1),
+            Algorithm::Jacobi,
+        )
+        .unwrap();
+        let (s, j) = (sh.column("b.y0").unwrap(), ja.column("b.y0").unwrap());
+        let a = sh.column("a.y0").unwrap();
+        assert_eq!(a, ja.column("a.y0").unwrap());
+        // Initialisation propagated a's start value through b in both.
+        assert_eq!((s[0], j[0]), (10.0, 10.0));
+        for n in 0..s.len() {
+            assert_eq!(
+                s[n],
+                2.0 * a[n],
+                "sample-hold resolves b within the instant"
+            );
+        }
+        for n in 1..s.len() {
+            assert_eq!(j[n], s[n - 1], "jacobi: one step of delay at n = {n}");
+        }
+    }
+
+    #[test]
+    fn failure_at_0_3_keeps_the_rows_before_it() {
+        let log = Log::default();
+        let mut a = clock("a", Rate::Periodic(r(1, 10)));
+        a.step = Box::new(|t, h, _, x| {
+            if t >= 0.3 - 1e-12 {
+                return Err("diverged".into());
+            }
+            x[0] = t + h;
+            Ok(())
+        });
+        let (sys, mut units) = build(vec![a], &[], &log);
+        let (e, rec) = *run_mem(
+            &sys,
+            &mut units,
+            r(1, 10),
+            Rational::integer(1),
+            Algorithm::SampleHold,
+        )
+        .unwrap_err();
+        assert!(rec.finished);
+        assert_eq!(rec.time, vec![0.0, 0.1, 0.2]);
+        let RunError::Unit(u) = &e else { panic!("{e}") };
+        assert_eq!(
+            (u.component.as_str(), u.function, u.time),
+            ("a", "fmi2DoStep", 0.3)
+        );
+        assert!(e.to_string().contains("diverged"), "{e}");
+
+        // The same to a CSV file: header and three complete rows on disk.
+        let (sys, mut units) = build(
+            vec![{
+                let mut a = clock("a", Rate::Periodic(r(1, 10)));
+                a.step = Box::new(|t, h, _, x| {
+                    if t >= 0.3 - 1e-12 {
+                        return Err("diverged".into());
+                    }
+                    x[0] = t + h;
+                    Ok(())
+                });
+                a
+            }],
+            &[],
+            &log,
+        );
+        let dir = std::env::temp_dir().join(format!("mrsim-runner-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        let path = dir.join("fail.csv");
+        let sched =
+            Schedule::new(&sys, r(1, 10), Rational::integer(1), Algorithm::SampleHold).unwrap();
+        let signals = select_signals(&sys, &[]).unwrap();
+        let mut csv = CsvRecorder::create(&path).unwrap();
+        let res =
+            Runner::new(&sys, &sched, &signals).run(&mut units, &mut csv, RunOptions::default());
+        assert!(res.is_err());
+        let text = std::fs::read_to_string(&path).unwrap();
+        assert_eq!(text, "time,a.y0\n0,0\n0.1,0.1\n0.2,0.2\n");
+        std::fs::remove_dir_all(&dir).unwrap();
+    }
+
+    #[test]
+    fn continuous_units_step_between_the_events_they_take_part_in() {
+        let log = Log::default();
+        // plant (continuous) <-> ctrl (1/2000 s); lonely (continuous), recorded every 1/1000 s.
+        let plant = Spec {
+            name: "plant",
+            rate: Rate::Continuous,
+            inputs: 1,
+            deps: vec![Some(vec![])],
+            x0: vec![0.0],
+            outputs: Box::new(|_, x| vec![x[0]]),
+            step: Box::new(|_, h, u, x| {
+                x[0] += h * u[0];
+                Ok(())
+            }),
+        };
+        let (sys, mut units) = build(
+            vec![
+                plant,
+                clock("ctrl", Rate::Periodic(r(1, 2000))),
+                clock("lonely", Rate::Continuous),
+            ],
+            &[((0, 0), (1, 0)), ((1, 0), (0, 0))],
+            &log,
+        );
+        let rec = run_mem(
+            &sys,
+            &mut units,
+            r(1, 1000),
+            r(1, 100),
+            Algorithm::SampleHold,
+        )
+        .unwrap();
+        assert_eq!(rec.time.len(), 11);
+        let log = log.borrow();
+        let hs =
+            |name: &str| -> Vec<f64> { log.iter().filter(|e| e.0 == name).map(|e| e.3).collect() };
+        assert_eq!(hs("plant"), vec![0.0005; 20]);
+        assert_eq!(hs("lonely"), vec![0.001; 10]);
+        // lonely's output on the grid is the end of its last step: exactly the grid time.
+        let lonely = rec.column("lonely.y0").unwrap();
+        assert_eq!(lonely[4].to_bits(), (0.003f64 + 0.001).to_bits());
+    }
+
+    #[test]
+    fn parameters_are_set_before_initialisation_and_inputs_recordable() {
+        let log = Log::default();
+        let (mut sys, mut units) = build(vec![clock("a", Rate::Periodic(r(1, 10)))], &[], &log);
+        sys.components[0].parameters = vec![(port("x0", 200), Value::Real(7.0))];
+        let sched = Schedule::new(&sys, r(1, 10), r(1, 10), Algorithm::SampleHold).unwrap();
+        let signals = select_signals(&sys, &["a.y0".into(), "a.u0".into()]).unwrap();
+        let mut rec = MemoryRecorder::default();
+        let stats = Runner::new(&sys, &sched, &signals)
+            .run(&mut units, &mut rec, RunOptions::default())
+            .unwrap();
+        assert_eq!(rec.column("a.y0").unwrap(), [7.0, 0.1]);
+        assert_eq!(rec.column("a.u0").unwrap(), [0.0, 0.0]);
+        assert_eq!(
+            stats,
+            RunStats {
+                events: 2,
+                steps: 1,
+                samples: 2
+            }
+        );
+    }
+
+    #[test]
+    fn realtime_paces_and_progress_reports() {
+        let log = Log::default();
+        let (sys, mut units) = build(vec![clock("a", Rate::Periodic(r(1, 100)))], &[], &log);
+        let sched = Schedule::new(&sys, r(1, 100), r(1, 20), Algorithm::SampleHold).unwrap();
+        let mut seen = Vec::new();
+        let mut progress = |t: f64, f: f64| seen.push((t, f));
+        let t0 = Instant::now();
+        Runner::new(&sys, &sched, &[])
+            .run(
+                &mut units,
+                &mut MemoryRecorder::default(),
+                RunOptions {
+                    realtime: true,
+                    progress: Some(&mut progress),
+                },
+            )
+            .unwrap();
+        assert!(t0.elapsed() >= Duration::from_millis(45));
+        assert_eq!(seen.len(), 6);
+        assert_eq!(seen.last(), Some(&(0.05, 1.0)));
+    }
+
+    #[test]
+    fn runs_are_deterministic() {
+        let go = || {
+            let log = Log::default();
+            let (sys, mut units) = feedthrough_pair(&log);
+            run_mem(
+                &sys,
+                &mut units,
+                r(1, 30),
+                Rational::integer(3),
+                Algorithm::SampleHold,
+            )
+            .unwrap()
+        };
+        assert_eq!(go(), go());
+    }
+}
