@@ -508,8 +508,8 @@ fn feedthrough_edges(system: &System, nodes: &[Node]) -> Vec<Edge> {
         let Some(src) = (first[c]..first[c + 1]).find(|&i| nodes[i].outputs.contains(&o)) else {
             continue;
         };
-        for to in first[dst]..first[dst + 1] {
-            let node = &nodes[to];
+        let range = first[dst]..first[dst + 1];
+        for (to, node) in nodes.iter().enumerate().take(range.end).skip(range.start) {
             if !node.needs(input) {
                 continue;
             }
