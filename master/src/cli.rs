@@ -18,7 +18,7 @@ use crate::schedule::{Algorithm, Schedule};
 use crate::system::{Port, Rate, System};
 
 /// Stop time when neither the file nor `--stop` gives one, s (as FMPy).
-const DEFAULT_STOP: i64 = 1;
+pub(crate) const DEFAULT_STOP: i64 = 1;
 /// Output points when nothing is periodic and no `--output-interval` is given.
 const DEFAULT_POINTS: i64 = 500;
 /// Events listed by `mrsim info` at most.
@@ -40,6 +40,9 @@ enum Command {
     Info(FileArgs),
     /// Load the file and build its schedule (wiring, rates, algebraic loops), then stop.
     Validate(FileArgs),
+    /// Internal (`--isolate`): host one FMU instance, serving calls over stdin/stdout.
+    #[command(name = "__unit-host", hide = true)]
+    UnitHost { fmu: PathBuf, instance: String },
 }
 
 #[derive(Debug, clap::Args)]
@@ -77,6 +80,9 @@ struct RunArgs {
     /// Do not run ahead of wall-clock time.
     #[arg(long)]
     realtime: bool,
+    /// Run each FMU in its own process, so a crashing FMU ends the run with an error.
+    #[arg(long)]
+    isolate: bool,
 }
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
@@ -125,6 +131,7 @@ pub fn main_with_args(args: impl IntoIterator<Item = OsString>) -> ExitCode {
         Command::Run(args) => run(&args),
         Command::Info(args) => info(&args),
         Command::Validate(args) => validate(&args),
+        Command::UnitHost { fmu, instance } => return crate::isolate::host(&fmu, &instance),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,
@@ -198,7 +205,7 @@ fn plan(
 }
 
 /// The shortest period, else (stop - start)/500 (`None` on overflow or a bad stop).
-fn default_interval(system: &System, stop: Rational) -> Option<Rational> {
+pub(crate) fn default_interval(system: &System, stop: Rational) -> Option<Rational> {
     let shortest = system
         .components
         .iter()
@@ -232,8 +239,11 @@ fn gcd(mut a: i128, mut b: i128) -> i128 {
 
 fn run(args: &RunArgs) -> Result<(), Failure> {
     let file = &args.file.file;
-    let loaded =
-        load::load(file, &overrides(&args.file.params)?).map_err(|e| bad_input(e.to_string()))?;
+    let loaded = if args.isolate {
+        crate::isolate::load(file, &overrides(&args.file.params)?).map_err(bad_input)?
+    } else {
+        load::load(file, &overrides(&args.file.params)?).map_err(|e| bad_input(e.to_string()))?
+    };
     let algorithm = match args.algorithm {
         AlgorithmArg::SampleHold => Algorithm::SampleHold,
         AlgorithmArg::Jacobi => Algorithm::Jacobi,

@@ -7,12 +7,14 @@
 
 pub mod cli;
 pub mod fmu;
+pub mod isolate;
 pub mod load;
 pub mod plot;
 pub mod rational;
 pub mod recorder;
 pub mod runner;
 pub mod schedule;
+pub mod simulate;
 pub mod ssp;
 pub mod system;
 pub mod unit;

@@ -24,6 +24,42 @@ pub enum RunError {
     /// The units handed in do not match the system.
     #[error("{0}")]
     Setup(String),
+    /// An output read as NaN: a simulation failure even when the FMU returned fmi2OK.
+    #[error(
+        "component `{component}`: output `{variable}` is NaN (read with fmi2GetReal at t = {time} s)"
+    )]
+    NotANumber {
+        /// Component name.
+        component: String,
+        /// Output variable name.
+        variable: String,
+        /// Simulation time of the read, s.
+        time: f64,
+    },
+}
+
+/// The first NaN among `values` (read from outputs `vrs` of `component`) as an error.
+fn nan_check(
+    system: &System,
+    component: usize,
+    vrs: &[u32],
+    values: &[f64],
+    time: f64,
+) -> Result<(), RunError> {
+    let Some(j) = values.iter().position(|v| v.is_nan()) else {
+        return Ok(());
+    };
+    let c = &system.components[component];
+    let variable = c
+        .outputs
+        .iter()
+        .find(|p| p.vr == vrs[j])
+        .map_or_else(|| format!("valueReference {}", vrs[j]), |p| p.name.clone());
+    Err(RunError::NotANumber {
+        component: c.name.clone(),
+        variable,
+        time,
+    })
 }
 
 /// Options that do not change the results.
@@ -485,8 +521,9 @@ impl<'s> Runner<'s> {
         let err = |e| at(e, &self.comps[i].name, t);
         if !o.real.0.is_empty() {
             let r = o.real.1..o.real.1 + o.real.0.len();
-            unit.get_real(&o.real.0, &mut self.store.real[r])
+            unit.get_real(&o.real.0, &mut self.store.real[r.clone()])
                 .map_err(err)?;
+            nan_check(self.system, i, &o.real.0, &self.store.real[r], t)?;
         }
         if !o.int.0.is_empty() {
             let r = o.int.1..o.int.1 + o.int.0.len();
@@ -518,6 +555,7 @@ impl<'s> Runner<'s> {
     /// inputs its outputs depend on from the current values of their sources, then reading
     /// those outputs.
     fn visit(&mut self, units: &mut [Box<dyn Unit>], t: f64) -> Result<(), RunError> {
+        let system = self.system;
         for v in &mut self.visits {
             if !self.is_active[v.component] {
                 continue;
@@ -529,6 +567,7 @@ impl<'s> Runner<'s> {
             if !v.real.vrs.is_empty() {
                 unit.get_real(&v.real.vrs, &mut v.real.scratch)
                     .map_err(err)?;
+                nan_check(system, v.component, &v.real.vrs, &v.real.scratch, t)?;
                 v.real.scatter(&mut self.store.real);
             }
             if !v.int.vrs.is_empty() {

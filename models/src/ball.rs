@@ -81,6 +81,10 @@ impl Default for BallParams {
 
 /// A kinematic circular path `p(t) = c + ρ (cos φ(t) e1 + sin φ(t) e2)`, `φ(t) = φ0 + ω t`.
 /// Speed ρ|ω|; the plane is spanned by the orthonormal pair (e1, e2).
+///
+/// With `spin_up` = T_s > 0 the angular rate ramps linearly from 0 to ω over [0, T_s]
+/// (`φ = φ0 + ω t²/(2 T_s)`, then `φ0 + ω (t − T_s/2)`): the ball starts at rest, as a robot
+/// starting at rest can follow; the tangential acceleration during the ramp is ρω/T_s.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Circle {
     /// Centre c (m).
@@ -95,14 +99,30 @@ pub struct Circle {
     pub e2: Vector3<f64>,
     /// Phase φ0 at t = 0 (rad).
     pub phase0: f64,
+    /// Spin-up time T_s (s), ≥ 0; 0 = full speed from t = 0.
+    pub spin_up: f64,
 }
 
 impl Circle {
+    /// Phase φ(t) and angular rate φ̇(t).
+    fn phase(&self, t: f64) -> (f64, f64) {
+        let (w, ts) = (self.angular_rate, self.spin_up);
+        if ts > 0.0 && t < ts {
+            let t = t.max(0.0);
+            (self.phase0 + w * t * t / (2.0 * ts), w * t / ts)
+        } else if ts > 0.0 {
+            (self.phase0 + w * (t - 0.5 * ts), w)
+        } else {
+            (self.phase0 + w * t, w)
+        }
+    }
+
     /// Position and velocity at time `t`.
     pub fn state(&self, t: f64) -> (Vector3<f64>, Vector3<f64>) {
-        let (s, c) = (self.phase0 + self.angular_rate * t).sin_cos();
+        let (phi, rate) = self.phase(t);
+        let (s, c) = phi.sin_cos();
         let p = self.center + (self.e1 * c + self.e2 * s) * self.radius;
-        let v = (self.e2 * c - self.e1 * s) * (self.radius * self.angular_rate);
+        let v = (self.e2 * c - self.e1 * s) * (self.radius * rate);
         (p, v)
     }
 }
@@ -182,6 +202,9 @@ impl Ball {
                     if !value.is_finite() {
                         return bad(name, value, "finite");
                     }
+                }
+                if !(c.spin_up.is_finite() && c.spin_up >= 0.0) {
+                    return bad("circle spin_up", c.spin_up, "finite and >= 0");
                 }
                 let ortho = (c.e1.norm() - 1.0)
                     .abs()
@@ -364,6 +387,7 @@ mod tests {
             e1: Vector3::x(),
             e2: Vector3::y(),
             phase0: 0.3,
+            spin_up: 0.0,
         };
         let b = run(BallMode::Circle(c), params, P0, 1.0 / 120.0, 77);
         assert_relative_eq!((b.position() - c.center).norm(), 0.1, max_relative = 1e-12);
@@ -383,6 +407,7 @@ mod tests {
             e1: Vector3::x(),
             e2: Vector3::new(1.0, 1.0, 0.0),
             phase0: 0.0,
+            spin_up: 0.0,
         };
         assert!(matches!(
             Ball::new(BallMode::Circle(c), p, 0.0, z, z),
@@ -390,5 +415,28 @@ mod tests {
         ));
         let mut b = Ball::new(BallMode::Full, p, 0.0, z, z).expect("valid");
         assert!(matches!(b.step(0.0, -1.0), Err(BallError::BadStep { .. })));
+    }
+    #[test]
+    fn circle_spin_up_starts_at_rest_and_reaches_full_speed() {
+        let c = Circle {
+            center: Vector3::new(0.0, 0.0, -1.15),
+            radius: 0.15,
+            angular_rate: 1.0 / 0.15,
+            e1: Vector3::x(),
+            e2: Vector3::y(),
+            phase0: 0.0,
+            spin_up: 0.5,
+        };
+        let (p0, v0) = c.state(0.0);
+        assert_relative_eq!(p0, Vector3::new(0.15, 0.0, -1.15), epsilon = 1e-15);
+        assert_eq!(v0.norm(), 0.0);
+        assert_relative_eq!(c.state(0.25).1.norm(), 0.5, max_relative = 1e-12);
+        assert_relative_eq!(c.state(2.0).1.norm(), 1.0, max_relative = 1e-12);
+        // Position is continuous at the end of the ramp and the velocity is its derivative.
+        let h = 1e-6;
+        for t in [0.1, 0.5, 1.3] {
+            let fd = (c.state(t + h).0 - c.state(t - h).0) / (2.0 * h);
+            assert_relative_eq!(fd, c.state(t).1, epsilon = 1e-6);
+        }
     }
 }

@@ -1,1 +1,125 @@
-fn main() {}
+//! `cargo xtask <task>`: the build steps cargo cannot express (see matklad's cargo-xtask).
+//!
+//! One module per task; this file only parses the command line and dispatches.
+
+mod bench;
+mod demo;
+mod fmus;
+mod meta;
+mod setup;
+mod ssp;
+mod test;
+mod util;
+
+use std::ffi::OsString;
+use std::path::{Path, PathBuf};
+use std::process::ExitCode;
+
+use anyhow::Result;
+
+const USAGE: &str = "\
+usage: cargo xtask <task>
+
+tasks:
+  fmus   check the set-up, build every FMU crate (release), package target/fmus/<name>.fmu
+         and target/fmus/<system>.ssp for each fmus/systems/*.ssd
+  test   fmus, then `cargo test --workspace`, then the Python interop tests (pytest in .venv)
+  demo   build everything (release) and run the demo
+  bench  [--quick] time mrsim against FMPy and libcosim (release); target/bench/results.json
+  help   print this message
+
+exit codes: 0 done, 1 a step failed, 2 the machine lacks something (the message says what)";
+
+/// A missing prerequisite the user must fix: exit code 2 instead of 1.
+#[derive(Debug)]
+pub struct SetupError(pub String);
+
+impl std::fmt::Display for SetupError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(&self.0)
+    }
+}
+
+impl std::error::Error for SetupError {}
+
+/// What every task needs: where the workspace is, which cargo, where it builds.
+pub struct Ctx {
+    pub root: PathBuf,
+    pub cargo: OsString,
+    pub meta: meta::Metadata,
+}
+
+impl Ctx {
+    fn new() -> Result<Ctx> {
+        let root = project_root();
+        // `cargo run` tells us which cargo started us; prefer it over whatever is on PATH.
+        let cargo = std::env::var_os("CARGO").unwrap_or_else(|| "cargo".into());
+        let meta = meta::Metadata::read(&cargo, &root)?;
+        Ok(Ctx { root, cargo, meta })
+    }
+
+    /// The target dir cargo really uses (CARGO_TARGET_DIR, config, or <root>/target).
+    pub fn target(&self) -> &Path {
+        &self.meta.target_dir
+    }
+
+    /// target/fmus: where packaged .fmu and .ssp files go.
+    pub fn fmu_dir(&self) -> PathBuf {
+        self.target().join("fmus")
+    }
+
+    /// A path relative to the root when it is inside it, for shorter messages.
+    pub fn show(&self, path: &Path) -> String {
+        path.strip_prefix(&self.root)
+            .unwrap_or(path)
+            .display()
+            .to_string()
+    }
+}
+
+fn project_root() -> PathBuf {
+    // xtask/ sits directly under the workspace root.
+    let manifest = Path::new(env!("CARGO_MANIFEST_DIR"));
+    manifest.parent().unwrap_or(manifest).to_path_buf()
+}
+
+fn dispatch(args: &[String]) -> Result<()> {
+    let task = args.first().map(String::as_str).unwrap_or("help");
+    if let Some(extra) = args
+        .get(1)
+        .filter(|a| !(task == "bench" && *a == "--quick"))
+    {
+        anyhow::bail!(SetupError(format!(
+            "unexpected argument `{extra}`\n\n{USAGE}"
+        )));
+    }
+    match task {
+        "help" | "-h" | "--help" => {
+            println!("{USAGE}");
+            Ok(())
+        }
+        "fmus" => {
+            let ctx = Ctx::new()?;
+            setup::check()?;
+            fmus::run(&ctx).map(drop)
+        }
+        "test" => test::run(&Ctx::new()?),
+        "demo" => demo::run(&Ctx::new()?),
+        "bench" => bench::run(&Ctx::new()?, args.get(1).is_some()),
+        other => anyhow::bail!(SetupError(format!("unknown task `{other}`\n\n{USAGE}"))),
+    }
+}
+
+fn main() -> ExitCode {
+    let args: Vec<String> = std::env::args().skip(1).collect();
+    match dispatch(&args) {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(err) => {
+            eprintln!("error: {err:#}");
+            let setup = err
+                .chain()
+                .any(|e| e.downcast_ref::<SetupError>().is_some());
+            ExitCode::from(if setup { 2 } else { 1 })
+        }
+    }
+}

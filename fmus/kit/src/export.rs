@@ -41,7 +41,7 @@ fn guarded<M: Model>(
     if !call.allowed(inst.state) {
         return inst.fail(format!("{func}: illegal call in state {}", inst.state));
     }
-    match catch_unwind(AssertUnwindSafe(|| body(&mut *inst))) {
+    match catch_silently(|| body(&mut *inst)) {
         Ok(status) => status,
         Err(p) => {
             inst.state = State::Fatal;
@@ -124,6 +124,37 @@ fn tag_of(guid: &str) -> u64 {
     })
 }
 
+/// Panics inside the FMU are caught and reported through the importer's logger (fmi2Fatal);
+/// the default hook would also print them on the host's stderr, where a master cannot tell
+/// them from its own crashes. The hook belongs to this library's own copy of std (a cdylib
+/// links std statically), so it affects only panics raised in this FMU; it is set once and
+/// never changes, so it carries no state between instances.
+fn silence_panic_output() {
+    static ONCE: std::sync::Once = std::sync::Once::new();
+    ONCE.call_once(|| {
+        let previous = std::panic::take_hook();
+        std::panic::set_hook(Box::new(move |info| {
+            if !IN_FMU_CALL.with(std::cell::Cell::get) {
+                previous(info);
+            }
+        }));
+    });
+}
+
+thread_local! {
+    /// True while this thread runs an FMI entry of this FMU: its panics are reported by the
+    /// entry itself, panics elsewhere (e.g. a Rust host's own) keep the previous hook.
+    static IN_FMU_CALL: std::cell::Cell<bool> = const { std::cell::Cell::new(false) };
+}
+
+/// `catch_unwind` with the panic hook silenced for this call.
+fn catch_silently<R>(f: impl FnOnce() -> R) -> std::thread::Result<R> {
+    let was = IN_FMU_CALL.with(|c| c.replace(true));
+    let r = catch_unwind(AssertUnwindSafe(f));
+    IN_FMU_CALL.with(|c| c.set(was));
+    r
+}
+
 /// fmi2Instantiate: checks fmuType, GUID and callbacks; NULL (with a log line when a logger
 /// exists) on any failure.
 ///
@@ -140,7 +171,8 @@ pub unsafe fn instantiate<M: Model>(
     _visible: sys::fmi2Boolean,
     logging_on: sys::fmi2Boolean,
 ) -> sys::fmi2Component {
-    let result = catch_unwind(|| {
+    silence_panic_output();
+    let result = catch_silently(|| {
         if functions.is_null() {
             return std::ptr::null_mut();
         }
@@ -209,7 +241,7 @@ pub unsafe fn free_instance<M: Model>(c: sys::fmi2Component) {
     // SAFETY: `c` is a Box<Instance<M>> we leaked in instantiate; the importer gives up its pointer.
     let inst = unsafe { Box::from_raw(c as *mut Instance<M>) };
     // A panicking Drop of the model must not unwind into C.
-    let _ = catch_unwind(AssertUnwindSafe(move || drop(inst)));
+    let _ = catch_silently(move || drop(inst));
 }
 
 /// fmi2SetDebugLogging.

@@ -85,7 +85,8 @@ impl Logger {
     /// and their category is enabled.
     pub(crate) fn log(&self, level: Level, msg: &str) {
         let always = matches!(level, Level::Error | Level::Fatal);
-        if !(always || self.logging_on && self.enabled[level.category()]) {
+        let wanted = self.logging_on && self.enabled[level.category()];
+        if !always && !wanted {
             return;
         }
         send(self.callback, self.env, &self.name, level, msg);

@@ -1,0 +1,554 @@
+//! visual_controller: position-based visual servoing with delay compensation (physics.md
+//! §6.2–§6.5), on the delta robot.
+//!
+//! - Inputs at t_k: the frame the camera releases, `u`, `v`, `d` (px), `valid`, `t_capture` (s);
+//!   the joint angles `theta[1..3]` at t_k (rad, wired from delta_robot's theta, as
+//!   `VcJointSource::Plant` in `models::closed_loop`); the planner reference at t_k,
+//!   `p_ref[1..3]` (m), `v_ref[1..3]` (m/s).
+//! - Outputs at t_k (direct feedthrough): `p_f[1..3]` the planner target (m), `u_cmd[1..3]` the
+//!   camera velocity command (m/s), `status` (code below) and `hold` depend on every input;
+//!   `n` (λ = 1/(nT)) and `e_hat[1..3]` (m, 0 without an estimate) on the frame and theta only.
+//! - Periodic, T = 1/120 s. `^W R_C` = diag(1, −1, −1); the robot (H … r_b, eps_s, eps_N,
+//!   kappa_max) and the camera (f … offset) have the names and defaults of delta_robot and camera.
+//!
+//! Output equations (`models::visual_control::VisualController::step`): `^W p_C(t_k) = FK(θ) +
+//! offset` joins a pose buffer; the frame's world position uses the pose at t_capture;
+//! `v̂` by first difference (estimator 0) or α–β (1); `p̂_pred = p̂ + (t_k − t_capture) v̂`,
+//! `ê = p*(k) − ^C R_W (p̂_pred − ^W p_C(t_k))`, `u = v̂ − ^W R_C (ê/(nT) + v*)` with the smallest
+//! admissible n in [n_min, n_max] (§6.3); `p_f = p_ref + (T/2)(v_ref + u)` (interface 0, §6.5) or
+//! `p_ref + T u` (1); u = 0 when p_f leaves the workspace, is unreachable, singular or κ > kappa_max.
+//! Update: the pose buffer, the estimator and (law 1) `p*(k+1) = p*(k) + T v*` advance.
+//! status: 0 waiting, 1 tracking, 2 scaled, 10 no estimate, 11 workspace, 12 unreachable,
+//! 13 singular, 14 ill-conditioned (`VcStatus::code`). `latency` r (1..=15, the pose buffer) is the
+//! camera's; the compensation uses each frame's own age t_k − t_capture, rT in the loop.
+//! Outputs read with inputs that give no tick (the frame of the previous tick again, as an
+//! importer sees that reads right after fmi2DoStep) stay those of the last tick computed.
+//! FMU state: serialised as the inputs of every past tick, replayed on load.
+
+use fmu_kit::{
+    Model, ModelError, ModelInfo, StateReader, StateWriter, Values, Variability, Variable,
+    export_fmi2,
+};
+use models::camera::{CameraError, CameraParams, Frame, Measurement};
+use models::delta::{Delta, DeltaError, DeltaParams};
+use models::visual_control::{
+    Law, PlannerInterface, VcConfig, VcError, VcInput, VcOutput, VcStatus, VelocityEstimator,
+    VisualController, Workspace,
+};
+use nalgebra::Vector3;
+
+// Value references 0..=10 are the robot parameters H, h, a, b, m_p, m_a, m_b, I_m, b_v, g, r_b.
+const EPS_S: u32 = 11;
+const EPS_N: u32 = 12;
+const KAPPA_MAX: u32 = 13;
+const P_STAR: [u32; 3] = [14, 15, 16];
+const LAW: u32 = 17;
+const V_STAR: [u32; 3] = [18, 19, 20];
+const N_MIN: u32 = 21;
+const N_MAX: u32 = 22;
+const V_MAX: u32 = 23;
+const QDOT_MAX: u32 = 24;
+const LATENCY: u32 = 25;
+const ESTIMATOR: u32 = 26;
+const ALPHA: u32 = 27;
+const BETA: u32 = 28;
+const INTERFACE: u32 = 29;
+// 30..=38: f, c_x, c_y, width, height, ball_radius, offset[1..3].
+const OFFSET: [u32; 3] = [36, 37, 38];
+const WORKSPACE: u32 = 39;
+const WS: [u32; 3] = [40, 41, 42];
+const U: u32 = 43;
+const V: u32 = 44;
+const D: u32 = 45;
+const VALID: u32 = 46;
+const T_CAPTURE: u32 = 47;
+const THETA: [u32; 3] = [48, 49, 50];
+const P_REF: [u32; 3] = [51, 52, 53];
+const V_REF: [u32; 3] = [54, 55, 56];
+const P_F: [u32; 3] = [57, 58, 59];
+const U_CMD: [u32; 3] = [60, 61, 62];
+const N: u32 = 63;
+const STATUS: u32 = 64;
+const E_HAT: [u32; 3] = [65, 66, 67];
+const HOLD: u32 = 68;
+
+const MEAS: &[&str] = &[
+    "u",
+    "v",
+    "d",
+    "valid",
+    "t_capture",
+    "theta[1]",
+    "theta[2]",
+    "theta[3]",
+];
+const ALL: &[&str] = &[
+    "u",
+    "v",
+    "d",
+    "valid",
+    "t_capture",
+    "theta[1]",
+    "theta[2]",
+    "theta[3]",
+    "p_ref[1]",
+    "p_ref[2]",
+    "p_ref[3]",
+    "v_ref[1]",
+    "v_ref[2]",
+    "v_ref[3]",
+];
+/// θ_i = IK(home) of the default robot (physics.md §2.1), the start of the theta inputs.
+const THETA_HOME: f64 = 0.27373707754004495;
+
+/// The controller: robot model, controller state before the current point, its inputs so far.
+#[derive(Clone, Debug)]
+pub struct VisualControllerFmu {
+    delta: Delta,
+    vc: VisualController,
+    v_star: Vector3<f64>,
+    t_start: f64,
+    history: Vec<VcInput>,
+    out: Option<VcOutput>,
+}
+
+fn vec3(v: &Values, vrs: [u32; 3]) -> Vector3<f64> {
+    Vector3::from(v.reals(vrs))
+}
+
+fn bad(var: &str, value: impl std::fmt::Display, why: &str) -> ModelError {
+    ModelError::new(format!(
+        "parameter {var} = {value} is invalid: it must be {why}"
+    ))
+}
+
+/// An Integer option: `choices[value]`, or an error listing the meanings.
+fn choose<T: Copy>(
+    v: &Values,
+    vr: u32,
+    var: &str,
+    choices: &[T],
+    meaning: &str,
+) -> Result<T, ModelError> {
+    let i = v.integer(vr);
+    usize::try_from(i)
+        .ok()
+        .and_then(|i| choices.get(i).copied())
+        .ok_or_else(|| bad(var, i, meaning))
+}
+
+fn renamed(name: &str) -> &str {
+    const NAMES: [(&str, &str); 19] = [
+        ("base_radius", "H"),
+        ("platform_radius", "h"),
+        ("arm_length", "a"),
+        ("forearm_length", "b"),
+        ("platform_mass", "m_p"),
+        ("half_arm_mass", "m_a"),
+        ("half_forearm_mass", "m_b"),
+        ("motor_inertia", "I_m"),
+        ("viscous_friction", "b_v"),
+        ("gravity", "g"),
+        ("forearm_split", "r_b"),
+        ("inverse_singularity_threshold", "eps_s"),
+        ("direct_singularity_threshold", "eps_N"),
+        ("condition_limit", "kappa_max"),
+        ("focal", "f"),
+        ("cx", "c_x"),
+        ("cy", "c_y"),
+        ("p_ec", "offset"),
+        (
+            "workspace",
+            "workspace_radius, workspace_z_min < workspace_z_max",
+        ),
+    ];
+    NAMES
+        .iter()
+        .find(|(field, _)| *field == name)
+        .map_or(name, |n| n.1)
+}
+
+fn vc_error(e: VcError) -> ModelError {
+    match e {
+        VcError::BadConfig { name, value, why } => bad(renamed(name), value, why),
+        VcError::Camera {
+            source: CameraError::BadParameter { name, value, why },
+            ..
+        } => bad(renamed(name), value, why),
+        other => ModelError::new(other.to_string()),
+    }
+}
+
+fn delta_error(e: DeltaError) -> ModelError {
+    match e {
+        DeltaError::InvalidParameter {
+            name,
+            value,
+            requirement,
+        } => bad(renamed(name), value, requirement),
+        other => ModelError::new(format!("the parameters give no usable robot: {other}")),
+    }
+}
+
+/// The settings of the table (physics.md §2.1, §6.2–§6.5).
+fn settings(v: &Values) -> Result<(DeltaParams, VcConfig), ModelError> {
+    let [base, platform, a, b, m_p, m_a, m_b, i_m, b_v, g, r_b] =
+        v.reals([0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10]);
+    let robot = DeltaParams {
+        base_radius: base,
+        platform_radius: platform,
+        arm_length: a,
+        forearm_length: b,
+        platform_mass: m_p,
+        half_arm_mass: m_a,
+        half_forearm_mass: m_b,
+        motor_inertia: i_m,
+        viscous_friction: b_v,
+        gravity: g,
+        forearm_split: r_b,
+        inverse_singularity_threshold: v.real(EPS_S),
+        direct_singularity_threshold: v.real(EPS_N),
+        condition_limit: v.real(KAPPA_MAX),
+        ..DeltaParams::default()
+    };
+    let r = v.integer(LATENCY);
+    let latency = usize::try_from(r)
+        .ok()
+        .filter(|r| (1..=15).contains(r))
+        .ok_or_else(|| bad("latency", r, "in 1..=15"))?;
+    let [n_min, n_max] = [(N_MIN, "n_min"), (N_MAX, "n_max")]
+        .map(|(vr, var)| u32::try_from(v.integer(vr)).map_err(|_| bad(var, v.integer(vr), ">= 1")));
+    let estimator = [
+        VelocityEstimator::FirstDifference,
+        VelocityEstimator::AlphaBeta {
+            alpha: v.real(ALPHA),
+            beta: v.real(BETA),
+        },
+    ];
+    let [f, c_x, c_y, width, height, ball_radius] = v.reals([30, 31, 32, 33, 34, 35]);
+    let [radius, z_min, z_max] = v.reals(WS);
+    let config = VcConfig {
+        law: choose(
+            v,
+            LAW,
+            "law",
+            &[Law::Static, Law::Dynamic],
+            "0 (static) or 1 (dynamic)",
+        )?,
+        p_star: vec3(v, P_STAR),
+        n_min: n_min?,
+        n_max: n_max?,
+        v_max: v.real(V_MAX),
+        qdot_max: v.real(QDOT_MAX),
+        estimator: choose(
+            v,
+            ESTIMATOR,
+            "estimator",
+            &estimator,
+            "0 (first difference) or 1 (alpha-beta)",
+        )?,
+        interface: choose(
+            v,
+            INTERFACE,
+            "interface",
+            &[PlannerInterface::HalfSum, PlannerInterface::Literal],
+            "0 (half-sum) or 1 (literal)",
+        )?,
+        camera: CameraParams {
+            p_ec: vec3(v, OFFSET),
+            focal: f,
+            cx: c_x,
+            cy: c_y,
+            width,
+            height,
+            ball_radius,
+            latency,
+            ..CameraParams::default()
+        },
+        workspace: v.boolean(WORKSPACE).then_some(Workspace {
+            radius,
+            z_min,
+            z_max,
+        }),
+        ..VcConfig::default()
+    };
+    Ok((robot, config))
+}
+
+impl VisualControllerFmu {
+    /// The tick at t with the current inputs, from the state before t (physics.md §6.3–§6.5).
+    fn tick(
+        &self,
+        v: &Values,
+        t: f64,
+    ) -> Result<(VisualController, VcInput, VcOutput), ModelError> {
+        let [u, vv, d, t_capture] = v.reals([U, V, D, T_CAPTURE]);
+        let measurement = Measurement {
+            u,
+            v: vv,
+            d,
+            valid: v.boolean(VALID),
+        };
+        let input = VcInput {
+            t,
+            frame: Some(Frame {
+                index: 0,
+                t_capture,
+                measurement,
+            }),
+            theta: vec3(v, THETA),
+            p_ref: vec3(v, P_REF),
+            v_ref: vec3(v, V_REF),
+            v_star: self.v_star,
+        };
+        let mut vc = self.vc.clone();
+        let out = vc.step(&self.delta, &input).map_err(vc_error)?;
+        Ok((vc, input, out))
+    }
+}
+
+fn pick(vr: u32, vrs: [u32; 3], x: &Vector3<f64>) -> Option<f64> {
+    vrs.iter().position(|&r| r == vr).map(|i| x[i])
+}
+
+impl Model for VisualControllerFmu {
+    const INFO: ModelInfo = ModelInfo::periodic(
+        "visual_controller",
+        "Static/dynamic position-based visual controller with delay compensation (physics.md §6.3-§6.5).",
+        1,
+        120,
+    )
+    .stop_time(1.0);
+
+    #[rustfmt::skip]
+    const VARIABLES: &'static [Variable] = &[
+        Variable::real("H", 0).parameter().start(0.200).unit("m").desc("Base radius, O to motor axis (physics.md §2.1)"),
+        Variable::real("h", 1).parameter().start(0.050).unit("m").desc("Platform radius, P to forearm joint C_i"),
+        Variable::real("a", 2).parameter().start(0.300).unit("m").desc("Arm (input link) length"),
+        Variable::real("b", 3).parameter().start(0.800).unit("m").desc("Forearm (parallelogram) length"),
+        Variable::real("m_p", 4).parameter().start(1.00).unit("kg").desc("Platform + camera + paddle mass"),
+        Variable::real("m_a", 5).parameter().start(0.40).unit("kg").desc("Half of the arm mass (at A_i and B_i)"),
+        Variable::real("m_b", 6).parameter().start(0.15).unit("kg").desc("Half of the forearm-pair mass (at B_i and C_i)"),
+        Variable::real("I_m", 7).parameter().start(0.010).unit("kg.m2").desc("Motor + gearbox + shaft inertia at the joint"),
+        Variable::real("b_v", 8).parameter().start(0.0).unit("N.m.s/rad").desc("Joint viscous friction"),
+        Variable::real("g", 9).parameter().start(9.81).unit("m/s2").desc("Gravity, along -e_z"),
+        Variable::real("r_b", 10).parameter().start(0.5).unit("1").desc("Forearm mass fraction at the platform end (physics.md §3.1)"),
+        Variable::real("eps_s", EPS_S).parameter().start(0.05).unit("1").desc("Inverse-singularity threshold on |s_i|/(a b) (physics.md §2.6)"),
+        Variable::real("eps_N", EPS_N).parameter().start(0.05).unit("1").desc("Direct-singularity threshold on |det N|/b^3"),
+        Variable::real("kappa_max", KAPPA_MAX).parameter().start(10.0).unit("1").desc("Condition-number limit: hold above it"),
+        Variable::real("p_star[1]", P_STAR[0]).parameter().start(0.0).unit("m").desc("Target ^C p* of the ball, camera frame x (initial, law 1)"),
+        Variable::real("p_star[2]", P_STAR[1]).parameter().start(0.0).unit("m").desc("Target ^C p*, camera frame y"),
+        Variable::real("p_star[3]", P_STAR[2]).parameter().start(0.35).unit("m").desc("Target ^C p*, camera frame z (depth)"),
+        Variable::integer("law", LAW).parameter().start_int(0).desc("0 static (§6.3), 1 dynamic (§6.4)"),
+        Variable::real("v_star[1]", V_STAR[0]).parameter().start(0.0).unit("m/s").desc("Relative target velocity ^C v* x (law 1)"),
+        Variable::real("v_star[2]", V_STAR[1]).parameter().start(0.0).unit("m/s").desc("Relative target velocity ^C v* y"),
+        Variable::real("v_star[3]", V_STAR[2]).parameter().start(0.0).unit("m/s").desc("Relative target velocity ^C v* z"),
+        Variable::integer("n_min", N_MIN).parameter().start_int(1).desc("Smallest n of lambda = 1/(nT) (>= 1)"),
+        Variable::integer("n_max", N_MAX).parameter().start_int(30).desc("Largest n (>= n_min)"),
+        Variable::real("v_max", V_MAX).parameter().start(4.0).unit("m/s").desc("Velocity limit per axis for the n choice (> 0)"),
+        Variable::real("qdot_max", QDOT_MAX).parameter().start(25.0).unit("rad/s").desc("Joint speed limit for the n choice (> 0)"),
+        Variable::integer("latency", LATENCY).parameter().start_int(2).desc("Camera latency r in frames (1..=15)"),
+        Variable::integer("estimator", ESTIMATOR).parameter().start_int(0).desc("Ball velocity: 0 first difference, 1 alpha-beta filter"),
+        Variable::real("alpha", ALPHA).parameter().start(0.5).unit("1").desc("Alpha-beta position gain, (0, 1]"),
+        Variable::real("beta", BETA).parameter().start(0.1).unit("1").desc("Alpha-beta velocity gain, (0, 2)"),
+        Variable::integer("interface", INTERFACE).parameter().start_int(0).desc("p_f: 0 p_ref + (T/2)(v_ref + u) (§6.5), 1 p_ref + T u"),
+        Variable::real("f", 30).parameter().start(800.0).unit("px").desc("Focal length (> 0)"),
+        Variable::real("c_x", 31).parameter().start(320.0).unit("px").desc("Principal point, column"),
+        Variable::real("c_y", 32).parameter().start(240.0).unit("px").desc("Principal point, row"),
+        Variable::real("width", 33).parameter().start(640.0).unit("px").desc("Image width (> 0)"),
+        Variable::real("height", 34).parameter().start(480.0).unit("px").desc("Image height (> 0)"),
+        Variable::real("ball_radius", 35).parameter().start(0.020).unit("m").desc("Ball radius rho_b (> 0)"),
+        Variable::real("offset[1]", OFFSET[0]).parameter().start(0.0).unit("m").desc("Lens centre from P, ^E p_C x"),
+        Variable::real("offset[2]", OFFSET[1]).parameter().start(0.0).unit("m").desc("Lens centre from P, ^E p_C y"),
+        Variable::real("offset[3]", OFFSET[2]).parameter().start(-0.05).unit("m").desc("Lens centre from P, ^E p_C z"),
+        Variable::boolean("workspace", WORKSPACE).parameter().start_bool(true).desc("Hold when p_f leaves the workspace cylinder (else reachability only)"),
+        Variable::real("workspace_radius", WS[0]).parameter().start(0.30).unit("m").desc("Workspace cylinder radius (physics.md §2.1)"),
+        Variable::real("workspace_z_min", WS[1]).parameter().start(-0.95).unit("m").desc("Workspace lowest z"),
+        Variable::real("workspace_z_max", WS[2]).parameter().start(-0.55).unit("m").desc("Workspace highest z"),
+        Variable::real("u", U).input().start(0.0).unit("px").desc("Released frame: column of the ball centre"),
+        Variable::real("v", V).input().start(0.0).unit("px").desc("Released frame: row of the ball centre"),
+        Variable::real("d", D).input().start(0.0).unit("px").desc("Released frame: apparent diameter"),
+        Variable::boolean("valid", VALID).input().start_bool(false).desc("Released frame is valid"),
+        Variable::real("t_capture", T_CAPTURE).input().start(0.0).unit("s").desc("Capture time of the released frame"),
+        Variable::real("theta[1]", THETA[0]).input().start(THETA_HOME).unit("rad").desc("Joint angle 1 at t_k (start: IK of home)"),
+        Variable::real("theta[2]", THETA[1]).input().start(THETA_HOME).unit("rad").desc("Joint angle 2 at t_k"),
+        Variable::real("theta[3]", THETA[2]).input().start(THETA_HOME).unit("rad").desc("Joint angle 3 at t_k"),
+        Variable::real("p_ref[1]", P_REF[0]).input().start(0.0).unit("m").desc("Planner reference position x at t_k"),
+        Variable::real("p_ref[2]", P_REF[1]).input().start(0.0).unit("m").desc("Planner reference position y at t_k"),
+        Variable::real("p_ref[3]", P_REF[2]).input().start(-0.75).unit("m").desc("Planner reference position z at t_k"),
+        Variable::real("v_ref[1]", V_REF[0]).input().start(0.0).unit("m/s").desc("Planner reference velocity x at t_k"),
+        Variable::real("v_ref[2]", V_REF[1]).input().start(0.0).unit("m/s").desc("Planner reference velocity y at t_k"),
+        Variable::real("v_ref[3]", V_REF[2]).input().start(0.0).unit("m/s").desc("Planner reference velocity z at t_k"),
+        Variable::real("p_f[1]", P_F[0]).output().depends_on(ALL).variability(Variability::Discrete).unit("m").desc("Planner target x"),
+        Variable::real("p_f[2]", P_F[1]).output().depends_on(ALL).variability(Variability::Discrete).unit("m").desc("Planner target y"),
+        Variable::real("p_f[3]", P_F[2]).output().depends_on(ALL).variability(Variability::Discrete).unit("m").desc("Planner target z"),
+        Variable::real("u_cmd[1]", U_CMD[0]).output().depends_on(ALL).variability(Variability::Discrete).unit("m/s").desc("Camera velocity command x"),
+        Variable::real("u_cmd[2]", U_CMD[1]).output().depends_on(ALL).variability(Variability::Discrete).unit("m/s").desc("Camera velocity command y"),
+        Variable::real("u_cmd[3]", U_CMD[2]).output().depends_on(ALL).variability(Variability::Discrete).unit("m/s").desc("Camera velocity command z"),
+        Variable::integer("n", N).output().depends_on(MEAS).desc("n of lambda = 1/(nT) (0 without an estimate)"),
+        Variable::integer("status", STATUS).output().depends_on(ALL).desc("0 waiting, 1 tracking, 2 scaled, 10-14 hold (no estimate, workspace, unreachable, singular, ill-conditioned)"),
+        Variable::real("e_hat[1]", E_HAT[0]).output().depends_on(MEAS).variability(Variability::Discrete).unit("m").desc("Delay-compensated error x, camera frame (0 without an estimate)"),
+        Variable::real("e_hat[2]", E_HAT[1]).output().depends_on(MEAS).variability(Variability::Discrete).unit("m").desc("Delay-compensated error y"),
+        Variable::real("e_hat[3]", E_HAT[2]).output().depends_on(MEAS).variability(Variability::Discrete).unit("m").desc("Delay-compensated error z"),
+        Variable::boolean("hold", HOLD).output().depends_on(ALL).desc("u = 0 this tick (status >= 10)"),
+    ];
+
+    fn new(v: &Values) -> Result<Self, ModelError> {
+        let (robot, config) = settings(v)?;
+        let delta = Delta::new(robot).map_err(delta_error)?;
+        let vc = VisualController::new(config).map_err(vc_error)?;
+        let v_star = vec3(v, V_STAR);
+        Ok(VisualControllerFmu {
+            delta,
+            vc,
+            v_star,
+            t_start: 0.0,
+            history: Vec::new(),
+            out: None,
+        })
+    }
+
+    fn initialize(&mut self, _: &Values, t0: f64) -> Result<(), ModelError> {
+        self.t_start = t0;
+        Ok(())
+    }
+
+    fn outputs(&mut self, v: &Values) -> Result<(), ModelError> {
+        // The master's time k/R of this point exactly: n/120 is rounded once, as k/R is.
+        let t = self.t_start + self.history.len() as f64 / 120.0;
+        match self.tick(v, t) {
+            Ok((_, _, out)) => self.out = Some(out),
+            // Inputs that give no tick yet (the last frame again, read right after a step):
+            // keep the last outputs; fmi2DoStep reports the error if the inputs keep it.
+            Err(_) if self.out.is_some() => {}
+            Err(e) => return Err(e),
+        }
+        Ok(())
+    }
+
+    fn step(&mut self, v: &Values, t: f64, _: f64) -> Result<(), ModelError> {
+        let (vc, input, _) = self.tick(v, t)?;
+        self.vc = vc;
+        self.history.push(input);
+        Ok(())
+    }
+
+    fn get_real(&self, vr: u32) -> Option<f64> {
+        let out = self.out.as_ref()?;
+        let e_hat = out.e_hat.unwrap_or_default();
+        pick(vr, P_F, &out.p_f)
+            .or_else(|| pick(vr, U_CMD, &out.u))
+            .or_else(|| pick(vr, E_HAT, &e_hat))
+    }
+
+    fn get_integer(&self, vr: u32) -> Option<i32> {
+        let out = self.out.as_ref()?;
+        match vr {
+            N => i32::try_from(out.n).ok(),
+            STATUS => Some(out.status.code()),
+            _ => None,
+        }
+    }
+
+    fn get_boolean(&self, vr: u32) -> Option<bool> {
+        let out = self.out.as_ref()?;
+        (vr == HOLD).then_some(matches!(out.status, VcStatus::Hold(_)))
+    }
+
+    fn save_state(&self, w: &mut StateWriter) {
+        w.f64(self.t_start);
+        w.u64(self.history.len() as u64);
+        for i in &self.history {
+            let f = i.frame.unwrap_or(Frame {
+                index: 0,
+                t_capture: 0.0,
+                measurement: Measurement {
+                    u: 0.0,
+                    v: 0.0,
+                    d: 0.0,
+                    valid: false,
+                },
+            });
+            let m = f.measurement;
+            w.f64s(&[i.t, f.t_capture, m.u, m.v, m.d]);
+            [i.theta, i.p_ref, i.v_ref, i.v_star]
+                .iter()
+                .for_each(|x| w.f64s(x.as_slice()));
+            w.bool(m.valid);
+        }
+    }
+
+    fn load_state(&mut self, r: &mut StateReader<'_>) -> Result<(), ModelError> {
+        self.t_start = r.f64()?;
+        let n = r.u64()?;
+        self.history.clear();
+        for _ in 0..n {
+            let mut s = [0.0; 5];
+            r.f64s_into(&mut s)?;
+            let mut x = [Vector3::zeros(); 4];
+            for xi in &mut x {
+                r.f64s_into(xi.as_mut_slice())?;
+            }
+            let measurement = Measurement {
+                u: s[2],
+                v: s[3],
+                d: s[4],
+                valid: r.bool()?,
+            };
+            let frame = Some(Frame {
+                index: 0,
+                t_capture: s[1],
+                measurement,
+            });
+            let [theta, p_ref, v_ref, v_star] = x;
+            let input = VcInput {
+                t: s[0],
+                frame,
+                theta,
+                p_ref,
+                v_ref,
+                v_star,
+            };
+            self.vc.step(&self.delta, &input).map_err(vc_error)?;
+            self.history.push(input);
+        }
+        Ok(())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn start_values_are_the_models_defaults() {
+        let (robot, config) =
+            settings(&Values::from_starts(VisualControllerFmu::VARIABLES)).expect("valid");
+        assert_eq!(robot, DeltaParams::default());
+        assert_eq!(config, VcConfig::default());
+        // Option A of physics.md §6.3 (not a field of the models' default).
+        let ab = VelocityEstimator::AlphaBeta {
+            alpha: 0.5,
+            beta: 0.1,
+        };
+        let v = Values::from_starts(VisualControllerFmu::VARIABLES);
+        assert_eq!(
+            VelocityEstimator::AlphaBeta {
+                alpha: v.real(ALPHA),
+                beta: v.real(BETA)
+            },
+            ab
+        );
+        let delta = Delta::new(robot).expect("default robot");
+        assert_eq!(
+            delta
+                .ik(&delta.params().home)
+                .expect("home")
+                .map(|x| x - THETA_HOME)
+                .amax(),
+            0.0
+        );
+    }
+}
+
+export_fmi2!(VisualControllerFmu);

@@ -1,0 +1,36 @@
+"""Where the packaged FMUs and the mrsim binary are, and the per-FMU parametrisation.
+
+`cargo xtask test` sets FMU_DIR (target/fmus) and MRSIM (target/release/mrsim); run by hand,
+the defaults below point at the same places.
+"""
+import os
+from pathlib import Path
+
+import pytest
+
+ROOT = Path(__file__).resolve().parents[2]
+FMU_DIR = Path(os.environ.get("FMU_DIR", ROOT / "target" / "fmus"))
+MRSIM = Path(os.environ.get("MRSIM", ROOT / "target" / "release" / "mrsim"))
+
+
+def pytest_generate_tests(metafunc):
+    # A test taking `fmu` runs once per packaged FMU, with the FMU's name as its id.
+    if "fmu" in metafunc.fixturenames:
+        fmus = sorted(FMU_DIR.glob("*.fmu")) if FMU_DIR.is_dir() else []
+        if not fmus:
+            pytest.fail(f"no .fmu files in {FMU_DIR}: run `cargo xtask fmus` first", pytrace=False)
+        metafunc.parametrize("fmu", fmus, ids=[p.stem for p in fmus])
+
+
+@pytest.fixture(scope="session")
+def fmu_dir():
+    if not FMU_DIR.is_dir() or not any(FMU_DIR.glob("*.fmu")):
+        pytest.fail(f"no .fmu files in {FMU_DIR}: run `cargo xtask fmus` first")
+    return FMU_DIR
+
+
+@pytest.fixture(scope="session")
+def mrsim():
+    if not MRSIM.is_file():
+        pytest.fail(f"mrsim binary not found at {MRSIM}: run `cargo xtask test` (it builds it)")
+    return MRSIM
