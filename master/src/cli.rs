@@ -70,6 +70,9 @@ struct RunArgs {
     /// Also write a PNG plot of the recorded signals.
     #[arg(long)]
     plot: Option<PathBuf>,
+    /// Plot only these of the recorded signals (names or globs); default: all of them.
+    #[arg(long, requires = "plot")]
+    plot_signals: Option<String>,
     /// Signals to record, comma-separated names or globs (`camera.*,delta.theta[*]`).
     /// Default: every output.
     #[arg(long)]
@@ -305,12 +308,28 @@ fn run(args: &RunArgs) -> Result<(), Failure> {
         });
     }
     if let Some(png) = &args.plot {
+        if let Some(patterns) = args.plot_signals.as_deref().map(split_signals) {
+            keep_columns(&mut memory, &patterns);
+        }
         plot::plot(png, &memory).map_err(|e| Failure {
             code: 1,
             message: e.to_string(),
         })?;
     }
     Ok(())
+}
+
+/// Keeps the recorded columns whose names match one of `patterns` (for `--plot-signals`).
+fn keep_columns(memory: &mut crate::recorder::MemoryRecorder, patterns: &[String]) {
+    let keep: Vec<bool> = memory
+        .signals
+        .iter()
+        .map(|s| patterns.iter().any(|p| crate::recorder::glob_match(p, &s.name)))
+        .collect();
+    let mut k = keep.iter();
+    memory.signals.retain(|_| *k.next().unwrap_or(&false));
+    let mut k = keep.iter();
+    memory.columns.retain(|_| *k.next().unwrap_or(&false));
 }
 
 fn warn_all(warnings: &[String]) {
