@@ -324,7 +324,11 @@ fn keep_columns(memory: &mut crate::recorder::MemoryRecorder, patterns: &[String
     let keep: Vec<bool> = memory
         .signals
         .iter()
-        .map(|s| patterns.iter().any(|p| crate::recorder::glob_match(p, &s.name)))
+        .map(|s| {
+            patterns
+                .iter()
+                .any(|p| crate::recorder::glob_match(p, &s.name))
+        })
         .collect();
     let mut k = keep.iter();
     memory.signals.retain(|_| *k.next().unwrap_or(&false));

@@ -212,6 +212,11 @@ pub struct Runner<'s> {
     visits: Vec<VisitBatch>,
     active: Vec<usize>,
     is_active: Vec<bool>,
+    /// Per component: the next tick at which it takes part (`Schedule::next_part` of its last
+    /// point), so an event needs no grid arithmetic to find who takes part.
+    next: Vec<u64>,
+    /// Per component: its period in ticks (`None`: continuous).
+    period: Vec<Option<u64>>,
     stats: RunStats,
 }
 
@@ -364,6 +369,8 @@ impl<'s> Runner<'s> {
             row: vec![0.0; signals.len()],
             visits,
             active: Vec::with_capacity(system.components.len()),
+            next: vec![0; system.components.len()],
+            period: schedule.period_ticks.clone(),
             is_active: vec![false; system.components.len()],
             stats: RunStats::default(),
         }
@@ -406,6 +413,10 @@ impl<'s> Runner<'s> {
         let sched = self.schedule;
         let wall0 = Instant::now();
         let total = sched.stop_ticks as f64;
+        let stop = sched.stop_ticks;
+        // Every component takes part at tick 0; the output grid's next point.
+        self.next.iter_mut().for_each(|n| *n = 0);
+        let mut next_output = 0u64;
         let mut k = 0u64;
         loop {
             let t = sched.time(k);
@@ -421,16 +432,29 @@ impl<'s> Runner<'s> {
                 Algorithm::Jacobi => self.jacobi(units, k, t)?,
             }
             self.stats.events += 1;
-            if sched.is_output(k) {
+            // `Schedule::is_output`, incrementally.
+            let on_grid = k == next_output;
+            if on_grid {
+                next_output = next_output.saturating_add(sched.output_ticks);
+            }
+            if on_grid || k == stop {
+                debug_assert!(sched.is_output(k));
                 self.record(recorder, t)?;
                 if let Some(p) = options.progress.as_mut() {
                     p(t, k as f64 / total);
                 }
             }
-            match sched.next_event(k) {
-                Some(next) => k = next,
-                None => break,
+            // `Schedule::next_event`: every point of every grid is some component's next
+            // point or the output grid's, and the stop is always an event.
+            if k >= stop {
+                break;
             }
+            let next = self
+                .next
+                .iter()
+                .fold(next_output.min(stop), |m, &n| m.min(n));
+            debug_assert_eq!(Some(next), sched.next_event(k));
+            k = next;
         }
         let t = sched.time(sched.stop_ticks);
         for (unit, c) in units.iter_mut().zip(&self.comps) {
@@ -543,7 +567,10 @@ impl<'s> Runner<'s> {
         let sched = self.schedule;
         self.active.clear();
         for &c in &sched.order {
-            let on = sched.takes_part(c, k);
+            // The same as `sched.takes_part(c, k)`: events visit every tick at which some
+            // component takes part, so c's next point is never skipped.
+            let on = self.next[c] == k;
+            debug_assert_eq!(on, sched.takes_part(c, k));
             self.is_active[c] = on;
             if on {
                 self.active.push(c);
@@ -619,7 +646,13 @@ impl<'s> Runner<'s> {
     fn step_active(&mut self, units: &mut [Box<dyn Unit>], k: u64, t: f64) -> Result<(), RunError> {
         let sched = self.schedule;
         for &i in &self.active {
-            let next = sched.next_part(i, k);
+            let next = match self.period[i] {
+                // Active, so k is a multiple of p: `next_part` without the division.
+                Some(p) => k.saturating_add(p),
+                None => sched.next_part(i, k),
+            };
+            debug_assert_eq!(next, sched.next_part(i, k));
+            self.next[i] = next;
             if next > sched.stop_ticks {
                 continue;
             }

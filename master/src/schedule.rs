@@ -315,9 +315,15 @@ impl Schedule {
     /// integers, never accumulated. While numerator and denominator are below 2^53 (for a
     /// 1/6000 s tick: 47 000 years) this is one correctly rounded division, so `k/120 s` is
     /// bit-identical to `k as f64 / 120.0`.
+    #[inline]
     pub fn time(&self, k: u64) -> f64 {
         let n = (self.start_ticks + k as i128) * self.tick.num() as i128;
         let d = self.tick.den() as i128;
+        if n.abs() < EXACT_INT && d < EXACT_INT {
+            // Both exact in f64: one correctly rounded division gives the same bits as the
+            // reduced fraction below would (the quotient is the same real number).
+            return n as f64 / d as f64;
+        }
         let g = gcd_i128(n, d).max(1);
         let (n, d) = (n / g, d / g);
         if n.abs() < EXACT_INT && d < EXACT_INT {
@@ -329,9 +335,14 @@ impl Schedule {
     }
 
     /// Length of `ticks` ticks, s (exact integers, one rounding).
+    #[inline]
     pub fn duration(&self, ticks: u64) -> f64 {
         let n = ticks as i128 * self.tick.num() as i128;
         let d = self.tick.den() as i128;
+        if n < EXACT_INT && d < EXACT_INT {
+            // As in `time`: exact operands, so the same bits as the reduced fraction.
+            return n as f64 / d as f64;
+        }
         let g = gcd_i128(n, d).max(1);
         (n / g) as f64 / (d / g) as f64
     }

@@ -285,17 +285,21 @@ impl<M: Model> Instance<M> {
         vrs: &[u32],
         value: impl Fn(usize) -> Value,
     ) -> Status {
-        let mut vars = Vec::with_capacity(vrs.len());
+        // Two passes over the (cheap) lookup instead of collecting the variables, so a call
+        // allocates nothing.
         for (i, &vr) in vrs.iter().enumerate() {
             let checked = self
                 .lookup(func, vr, ty)
-                .and_then(|var| self.check_set(func, var, value(i)).map(|()| var));
-            match checked {
-                Ok(var) => vars.push(var),
-                Err(e) => return self.fail(e),
+                .and_then(|var| self.check_set(func, var, value(i)));
+            if let Err(e) = checked {
+                return self.fail(e);
             }
         }
-        for (i, var) in vars.into_iter().enumerate() {
+        for (i, &vr) in vrs.iter().enumerate() {
+            let var = match self.lookup(func, vr, ty) {
+                Ok(var) => var,
+                Err(e) => return self.fail(e),
+            };
             let old = self.values.get(var.vr);
             self.values.set(var.vr, value(i));
             self.outputs_dirty = true;

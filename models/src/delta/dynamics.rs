@@ -1,7 +1,7 @@
 //! Delta dynamics: inverse dynamics by Lagrange multipliers, mass matrix, forward dynamics,
 //! RK4 step and energy (physics.md §3).
 
-use super::geometry::{Delta, DeltaError, check_finite};
+use super::geometry::{Delta, DeltaError, Trig, check_finite};
 use super::kinematics::Jacobian;
 use nalgebra::{Matrix3, Vector3};
 
@@ -144,11 +144,17 @@ impl Delta {
         check_finite("forward dynamics rates dtheta", dtheta)?;
         check_finite("forward dynamics torque tau", tau)?;
         check_finite("forward dynamics force F", force)?;
-        let position = self.fk(theta)?;
-        let jacobian = self.jacobian(theta, &position)?;
+        // One sin/cos per joint, shared by FK, the Jacobian, a_c and G (same values as the
+        // per-call helpers, so the same numbers).
+        let trig = Trig::new(theta);
+        let position = self.fk_trig(theta, &trig)?;
+        let jacobian = self.jacobian_trig(theta, &position, &trig)?;
         let velocity = jacobian.j * dtheta;
-        let accel_term = self.accel_term(&jacobian, dtheta, &velocity);
-        let rhs = tau + self.gravity_torque(theta)
+        let accel_term = self.accel_term_trig(&jacobian, &trig, dtheta, &velocity);
+        let p = self.params();
+        let g = |c: f64| self.elbow_mass() * p.gravity * p.arm_length * c;
+        let gravity = Vector3::new(g(trig.cos[0]), g(trig.cos[1]), g(trig.cos[2]));
+        let rhs = tau + gravity
             - dtheta * self.params().viscous_friction
             - jacobian.j.transpose() * self.platform_force(&accel_term, force);
         let cholesky =
@@ -216,22 +222,32 @@ impl Delta {
         &self,
         state: &DeltaState,
     ) -> Result<(Vector3<f64>, Vector3<f64>), DeltaError> {
+        self.platform_motion_trig(state, &Trig::new(&state.theta))
+    }
+
+    #[inline]
+    fn platform_motion_trig(
+        &self,
+        state: &DeltaState,
+        trig: &Trig,
+    ) -> Result<(Vector3<f64>, Vector3<f64>), DeltaError> {
         check_finite("state rates dtheta", &state.dtheta)?;
-        let position = self.fk(&state.theta)?;
-        let jacobian = self.jacobian(&state.theta, &position)?;
+        let position = self.fk_trig(&state.theta, trig)?;
+        let jacobian = self.jacobian_trig(&state.theta, &position, trig)?;
         Ok((position, jacobian.j * state.dtheta))
     }
 
     /// Total energy E = T + V (J), physics.md §3.1:
     /// `T = ½ m_eq |Ṗ|² + ½ I_a Σ θ̇_i²`, `V = g [m_eq P_z − m_elbow a Σ sin θ_i]`.
     pub fn energy(&self, state: &DeltaState) -> Result<f64, DeltaError> {
-        let (position, velocity) = self.platform_motion(state)?;
+        let trig = Trig::new(&state.theta);
+        let (position, velocity) = self.platform_motion_trig(state, &trig)?;
         let p = self.params();
         let kinetic = 0.5 * self.translating_mass() * velocity.norm_squared()
             + 0.5 * self.arm_inertia() * state.dtheta.norm_squared();
         let potential = p.gravity
             * (self.translating_mass() * position.z
-                - self.elbow_mass() * p.arm_length * state.theta.map(f64::sin).sum());
+                - self.elbow_mass() * p.arm_length * Vector3::from(trig.sin).sum());
         Ok(kinetic + potential)
     }
 }

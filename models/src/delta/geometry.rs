@@ -454,46 +454,113 @@ impl Delta {
         )
     }
 
-    /// Errors with [`DeltaError::InconsistentPose`] if some |Γ_i| / b² exceeds [`POSE_TOLERANCE`].
-    pub(crate) fn check_pose(
+    /// Errors with [`DeltaError::InconsistentPose`] if some |Γ_i| / b² exceeds [`POSE_TOLERANCE`],
+    /// given the joint sines and cosines; returns the forearm vectors it computed (the same as
+    /// [`Delta::forearms`]).
+    #[inline]
+    pub(crate) fn check_pose_trig(
         &self,
         theta: &Vector3<f64>,
         position: &Vector3<f64>,
-    ) -> Result<(), DeltaError> {
+        trig: &Trig,
+    ) -> Result<[Vector3<f64>; 3], DeltaError> {
         check_finite("joint angles theta", theta)?;
         check_finite("platform position P", position)?;
-        let b2 = self.params.forearm_length.powi(2);
-        let residuals = self.constraint_residuals(theta, position);
-        match residuals.iter().position(|r| r.abs() / b2 > POSE_TOLERANCE) {
-            None => Ok(()),
-            Some(i) => Err(DeltaError::InconsistentPose {
-                theta: (*theta).into(),
-                position: (*position).into(),
-                limb: i + 1,
-                residual: residuals[i] / b2,
-            }),
+        let forearms = self.forearms_trig(trig, position);
+        let b = self.params.forearm_length;
+        let b2 = b.powi(2);
+        for (i, n) in forearms.iter().enumerate() {
+            let r = n.norm_squared() - b * b;
+            if r.abs() / b2 > POSE_TOLERANCE {
+                return Err(DeltaError::InconsistentPose {
+                    theta: (*theta).into(),
+                    position: (*position).into(),
+                    limb: i + 1,
+                    residual: r / b2,
+                });
+            }
         }
+        Ok(forearms)
     }
 
     /// B_i(θ_i), physics.md §2.2. `limb` is 0-based and always < 3 (internal use).
     pub(crate) fn elbow(&self, limb: usize, theta: f64) -> Vector3<f64> {
+        self.elbow_cs(limb, theta.cos(), theta.sin())
+    }
+
+    /// [`Delta::elbow`] from cos θ_i and sin θ_i.
+    #[inline]
+    pub(crate) fn elbow_cs(&self, limb: usize, cos: f64, sin: f64) -> Vector3<f64> {
         let (a, base) = (self.params.arm_length, self.params.base_radius);
-        self.radial[limb] * (base + a * theta.cos()) - Vector3::z() * (a * theta.sin())
+        self.radial[limb] * (base + a * cos) - Vector3::z() * (a * sin)
     }
 
     /// ∂B_i/∂θ_i = −a (sin θ_i u_i + cos θ_i e_z), physics.md §2.5.
+    #[cfg(test)]
     pub(crate) fn elbow_tangent(&self, limb: usize, theta: f64) -> Vector3<f64> {
-        -(self.radial[limb] * theta.sin() + Vector3::z() * theta.cos()) * self.params.arm_length
+        self.elbow_tangent_cs(limb, theta.cos(), theta.sin())
+    }
+
+    /// [`Delta::elbow_tangent`] from cos θ_i and sin θ_i.
+    #[inline]
+    pub(crate) fn elbow_tangent_cs(&self, limb: usize, cos: f64, sin: f64) -> Vector3<f64> {
+        -(self.radial[limb] * sin + Vector3::z() * cos) * self.params.arm_length
     }
 
     /// ∂²B_i/∂θ_i² = a (−cos θ_i u_i + sin θ_i e_z), physics.md §2.5.
+    #[cfg(test)]
     pub(crate) fn elbow_curvature(&self, limb: usize, theta: f64) -> Vector3<f64> {
-        (Vector3::z() * theta.sin() - self.radial[limb] * theta.cos()) * self.params.arm_length
+        self.elbow_curvature_cs(limb, theta.cos(), theta.sin())
+    }
+
+    /// [`Delta::elbow_curvature`] from cos θ_i and sin θ_i.
+    #[inline]
+    pub(crate) fn elbow_curvature_cs(&self, limb: usize, cos: f64, sin: f64) -> Vector3<f64> {
+        (Vector3::z() * sin - self.radial[limb] * cos) * self.params.arm_length
     }
 
     /// n_i = P + h u_i − B_i(θ_i), physics.md §2.2.
     pub(crate) fn forearm(&self, limb: usize, theta: f64, position: &Vector3<f64>) -> Vector3<f64> {
-        position + self.radial[limb] * self.params.platform_radius - self.elbow(limb, theta)
+        self.forearm_cs(limb, theta.cos(), theta.sin(), position)
+    }
+
+    /// [`Delta::forearm`] from cos θ_i and sin θ_i.
+    #[inline]
+    pub(crate) fn forearm_cs(
+        &self,
+        limb: usize,
+        cos: f64,
+        sin: f64,
+        position: &Vector3<f64>,
+    ) -> Vector3<f64> {
+        position + self.radial[limb] * self.params.platform_radius - self.elbow_cs(limb, cos, sin)
+    }
+
+    /// The three forearm vectors from precomputed joint sines and cosines.
+    #[inline]
+    pub(crate) fn forearms_trig(&self, trig: &Trig, position: &Vector3<f64>) -> [Vector3<f64>; 3] {
+        let forearm = |i: usize| self.forearm_cs(i, trig.cos[i], trig.sin[i], position);
+        [forearm(0), forearm(1), forearm(2)]
+    }
+}
+
+/// cos θ_i and sin θ_i of the three joints, evaluated once per pose and shared by FK, the
+/// Jacobian, the acceleration term and gravity (the same values the per-limb helpers compute).
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct Trig {
+    pub(crate) cos: [f64; 3],
+    pub(crate) sin: [f64; 3],
+}
+
+impl Trig {
+    #[inline]
+    pub(crate) fn new(theta: &Vector3<f64>) -> Self {
+        let [s0, s1, s2] = [theta[0].sin(), theta[1].sin(), theta[2].sin()];
+        let [c0, c1, c2] = [theta[0].cos(), theta[1].cos(), theta[2].cos()];
+        Self {
+            cos: [c0, c1, c2],
+            sin: [s0, s1, s2],
+        }
     }
 }
 

@@ -1,7 +1,7 @@
 //! Inverse and forward kinematics, Jacobians, acceleration term and singularities
 //! (physics.md §2.3–§2.6).
 
-use super::geometry::{Delta, DeltaError, SINGULAR_TOLERANCE, check_finite};
+use super::geometry::{Delta, DeltaError, SINGULAR_TOLERANCE, Trig, check_finite};
 use nalgebra::{Matrix3, Vector3};
 use std::f64::consts::PI;
 
@@ -70,6 +70,49 @@ impl Singularity {
 }
 
 /// Wraps an angle to (−π, π].
+/// κ = σ_max / σ_min of a 3×3 matrix without an SVD: the eigenvalues of JᵀJ in closed form
+/// (Smith 1961), the smallest one through det(JᵀJ) = det(J)² so that it keeps full relative
+/// precision. Falls back to [`Jacobian::singular_values`]'s SVD when two singular values are
+/// tiny or anything is not finite.
+fn condition_number_fast(j: &Matrix3<f64>) -> f64 {
+    let m = j.transpose() * j;
+    let det_j = j.determinant();
+    let (a00, a11, a22) = (m[(0, 0)], m[(1, 1)], m[(2, 2)]);
+    let (a01, a02, a12) = (m[(0, 1)], m[(0, 2)], m[(1, 2)]);
+    let q = (a00 + a11 + a22) / 3.0;
+    let p1 = a01 * a01 + a02 * a02 + a12 * a12;
+    let (d0, d1, d2) = (a00 - q, a11 - q, a22 - q);
+    let p2 = d0 * d0 + d1 * d1 + d2 * d2 + 2.0 * p1;
+    let kappa = if p2 > 0.0 {
+        let p = (p2 / 6.0).sqrt();
+        // det((A − q I) / p) / 2, in [−1, 1] up to rounding.
+        let det_b = d0 * (d1 * d2 - a12 * a12) - a01 * (a01 * d2 - a12 * a02)
+            + a02 * (a01 * a12 - d1 * a02);
+        let r = (det_b / (2.0 * p * p * p)).clamp(-1.0, 1.0);
+        let phi = r.acos() / 3.0;
+        let l1 = q + 2.0 * p * phi.cos();
+        let l3 = q + 2.0 * p * (phi + 2.0 * PI / 3.0).cos();
+        let l2 = 3.0 * q - l1 - l3;
+        if l2 > 1e-4 * l1 {
+            (l1 * l1 * l2).sqrt() / det_j.abs()
+        } else {
+            f64::NAN
+        }
+    } else if p2 == 0.0 {
+        // JᵀJ = q I: all singular values equal.
+        1.0
+    } else {
+        f64::NAN
+    };
+    if kappa.is_finite() {
+        kappa
+    } else {
+        let mut sigma = j.singular_values();
+        sigma.as_mut_slice().sort_by(|x, y| y.total_cmp(x));
+        sigma[0] / sigma[2]
+    }
+}
+
 fn wrap_angle(angle: f64) -> f64 {
     let wrapped = angle.rem_euclid(2.0 * PI);
     if wrapped > PI {
@@ -123,11 +166,23 @@ impl Delta {
     /// Errors: non-finite θ; collinear sphere centres (|d|² < 1e-18,
     /// [`DeltaError::DegenerateSpheres`]); negative discriminant ([`DeltaError::NoAssembly`]).
     pub fn fk(&self, theta: &Vector3<f64>) -> Result<Vector3<f64>, DeltaError> {
+        self.fk_trig(theta, &Trig::new(theta))
+    }
+
+    /// [`Delta::fk`] with the joint sines and cosines given.
+    #[inline]
+    pub(crate) fn fk_trig(
+        &self,
+        theta: &Vector3<f64>,
+        trig: &Trig,
+    ) -> Result<Vector3<f64>, DeltaError> {
         check_finite("fk joint angles theta", theta)?;
         let h = self.params().platform_radius;
         let b = self.params().forearm_length;
         // Sphere centres Q_i = B_i − h u_i, radius b.
-        let centres = [0, 1, 2].map(|i| self.elbow(i, theta[i]) - self.radial_directions()[i] * h);
+        let centre =
+            |i: usize| self.elbow_cs(i, trig.cos[i], trig.sin[i]) - self.radial_directions()[i] * h;
+        let centres = [centre(0), centre(1), centre(2)];
         let a1 = (centres[1] - centres[0]) * 2.0;
         let a2 = (centres[2] - centres[0]) * 2.0;
         let c1 = centres[1].norm_squared() - centres[0].norm_squared();
@@ -169,11 +224,21 @@ impl Delta {
         theta: &Vector3<f64>,
         position: &Vector3<f64>,
     ) -> (Matrix3<f64>, Vector3<f64>) {
-        let forearms = self.forearms(theta, position);
-        let n = Matrix3::from_rows(&forearms.map(|f| f.transpose()));
-        let s =
-            Vector3::from([0, 1, 2].map(|i| -forearms[i].dot(&self.elbow_tangent(i, theta[i]))));
-        (n, s)
+        let trig = Trig::new(theta);
+        self.constraint_matrices_of(&self.forearms_trig(&trig, position), &trig)
+    }
+
+    /// N (rows n_iᵀ) and s from the forearm vectors and the joint sines and cosines.
+    #[inline]
+    fn constraint_matrices_of(
+        &self,
+        forearms: &[Vector3<f64>; 3],
+        trig: &Trig,
+    ) -> (Matrix3<f64>, Vector3<f64>) {
+        let [f0, f1, f2] = forearms;
+        let n = Matrix3::from_rows(&[f0.transpose(), f1.transpose(), f2.transpose()]);
+        let s_i = |i: usize| -forearms[i].dot(&self.elbow_tangent_cs(i, trig.cos[i], trig.sin[i]));
+        (n, Vector3::new(s_i(0), s_i(1), s_i(2)))
     }
 
     /// Jacobians N, S, J = −N⁻¹S and J⁻¹ = −S⁻¹N at the pose (θ, P) (physics.md §2.5).
@@ -187,9 +252,32 @@ impl Delta {
         theta: &Vector3<f64>,
         position: &Vector3<f64>,
     ) -> Result<Jacobian, DeltaError> {
-        self.check_pose(theta, position)?;
+        self.jacobian_trig(theta, position, &Trig::new(theta))
+    }
+
+    /// [`Delta::jacobian`] with the joint sines and cosines given.
+    #[inline]
+    pub(crate) fn jacobian_trig(
+        &self,
+        theta: &Vector3<f64>,
+        position: &Vector3<f64>,
+        trig: &Trig,
+    ) -> Result<Jacobian, DeltaError> {
+        let forearms = self.check_pose_trig(theta, position, trig)?;
+        let (n, s) = self.constraint_matrices_of(&forearms, trig);
+        self.jacobian_of(theta, position, n, s)
+    }
+
+    /// The Jacobian of a checked pose from its N and s.
+    #[inline]
+    fn jacobian_of(
+        &self,
+        theta: &Vector3<f64>,
+        position: &Vector3<f64>,
+        n: Matrix3<f64>,
+        s: Vector3<f64>,
+    ) -> Result<Jacobian, DeltaError> {
         let (a, b) = (self.params().arm_length, self.params().forearm_length);
-        let (n, s) = self.constraint_matrices(theta, position);
         let normalized_det = n.determinant() / b.powi(3);
         let n_inv = match n.try_inverse() {
             Some(inv) if normalized_det.abs() >= SINGULAR_TOLERANCE => inv,
@@ -242,13 +330,26 @@ impl Delta {
         dtheta: &Vector3<f64>,
         velocity: &Vector3<f64>,
     ) -> Vector3<f64> {
-        let theta = &jacobian.theta;
-        let gamma = Vector3::from([0, 1, 2].map(|i| {
+        self.accel_term_trig(jacobian, &Trig::new(&jacobian.theta), dtheta, velocity)
+    }
+
+    /// [`Delta::accel_term`] with the joint sines and cosines of `jacobian.theta` given.
+    #[inline]
+    pub(crate) fn accel_term_trig(
+        &self,
+        jacobian: &Jacobian,
+        trig: &Trig,
+        dtheta: &Vector3<f64>,
+        velocity: &Vector3<f64>,
+    ) -> Vector3<f64> {
+        let gamma_i = |i: usize| {
+            let (c, s) = (trig.cos[i], trig.sin[i]);
             let forearm = jacobian.n.row(i).transpose();
-            let forearm_rate = velocity - self.elbow_tangent(i, theta[i]) * dtheta[i];
+            let forearm_rate = velocity - self.elbow_tangent_cs(i, c, s) * dtheta[i];
             forearm_rate.norm_squared()
-                - dtheta[i].powi(2) * forearm.dot(&self.elbow_curvature(i, theta[i]))
-        }));
+                - dtheta[i].powi(2) * forearm.dot(&self.elbow_curvature_cs(i, c, s))
+        };
+        let gamma = Vector3::new(gamma_i(0), gamma_i(1), gamma_i(2));
         -(jacobian.n_inv * gamma)
     }
 
@@ -270,8 +371,15 @@ impl Delta {
         theta: &Vector3<f64>,
         position: &Vector3<f64>,
     ) -> (Vector3<f64>, Vector3<f64>) {
+        self.passive_angles_of(theta, &self.forearms(theta, position))
+    }
+
+    fn passive_angles_of(
+        &self,
+        theta: &Vector3<f64>,
+        forearms: &[Vector3<f64>; 3],
+    ) -> (Vector3<f64>, Vector3<f64>) {
         let b = self.params().forearm_length;
-        let forearms = self.forearms(theta, position);
         let mut theta2 = Vector3::zeros();
         let mut theta3 = Vector3::zeros();
         for (i, n) in forearms.iter().enumerate() {
@@ -290,14 +398,16 @@ impl Delta {
         theta: &Vector3<f64>,
         position: &Vector3<f64>,
     ) -> Result<Singularity, DeltaError> {
-        self.check_pose(theta, position)?;
+        let trig = Trig::new(theta);
+        let forearms = self.check_pose_trig(theta, position, &trig)?;
         let p = self.params();
         let (a, b) = (p.arm_length, p.forearm_length);
-        let (n, s) = self.constraint_matrices(theta, position);
+        let (n, s) = self.constraint_matrices_of(&forearms, &trig);
         let normalized_det_n = n.determinant() / b.powi(3);
         let normalized_s = s / (a * b);
-        let kappa = match self.jacobian(theta, position) {
-            Ok(jacobian) => jacobian.condition_number(),
+        // The pose is checked, so this is `jacobian(theta, position)` without the repeat.
+        let kappa = match self.jacobian_of(theta, position, n, s) {
+            Ok(jacobian) => condition_number_fast(&jacobian.j),
             Err(DeltaError::DirectSingular { .. } | DeltaError::InverseSingular { .. }) => {
                 f64::INFINITY
             }
@@ -307,7 +417,7 @@ impl Delta {
             .iter()
             .any(|si| si.abs() < p.inverse_singularity_threshold);
         let direct = normalized_det_n.abs() < p.direct_singularity_threshold;
-        let (theta2, theta3) = self.passive_angles(theta, position);
+        let (theta2, theta3) = self.passive_angles_of(theta, &forearms);
         Ok(Singularity {
             inverse,
             direct,
