@@ -107,6 +107,26 @@ fn null_args<M: Model>(inst: &Instance<M>, func: &str) -> Status {
     ))
 }
 
+/// The most values (or log categories) one fmi2Get*/fmi2Set*/fmi2SetDebugLogging call may pass.
+/// The FMU cannot know how long the importer's arrays are, so a larger count is refused with
+/// fmi2Error before any array is touched (no FMU here has more than a few hundred variables).
+pub const MAX_VALUES_PER_CALL: usize = 65536;
+
+/// fmi2Error if `n` exceeds [`MAX_VALUES_PER_CALL`].
+fn check_count<M: Model>(
+    inst: &Instance<M>,
+    func: &str,
+    what: &str,
+    n: usize,
+) -> Result<(), Status> {
+    if n > MAX_VALUES_PER_CALL {
+        return Err(inst.fail(format!(
+            "{func}: {what} = {n} exceeds the limit of {MAX_VALUES_PER_CALL} values per call"
+        )));
+    }
+    Ok(())
+}
+
 /// fmi2GetTypesPlatform.
 pub fn get_types_platform() -> *const c_char {
     c"default".as_ptr()
@@ -261,6 +281,9 @@ pub unsafe fn set_debug_logging<M: Model>(
         f,
         Call::SetDebugLogging,
         |inst| {
+            if let Err(s) = check_count(inst, f, "nCategories", n) {
+                return s;
+            }
             // SAFETY: the importer passes `n` category pointers.
             let Some(cats) = (unsafe { in_slice(categories, n) }) else {
                 return null_args(inst, f);
@@ -341,6 +364,9 @@ unsafe fn get_typed<M: Model, T>(
         func,
         Call::Get,
         |inst| {
+            if let Err(s) = check_count(inst, func, "nvr", nvr) {
+                return s;
+            }
             // SAFETY: the importer passes `nvr` value references and room for `nvr` values.
             let (Some(vrs), Some(out)) = (unsafe { in_slice(vr, nvr) }, unsafe {
                 out_slice(value, nvr)
@@ -368,6 +394,9 @@ unsafe fn set_typed<M: Model, T: Copy>(
         func,
         Call::Set,
         |inst| {
+            if let Err(s) = check_count(inst, func, "nvr", nvr) {
+                return s;
+            }
             // SAFETY: the importer passes `nvr` value references and `nvr` values.
             let (Some(vrs), Some(vals)) = (unsafe { in_slice(vr, nvr) }, unsafe {
                 in_slice(value, nvr)
@@ -532,6 +561,9 @@ pub unsafe fn string_access<M: Model>(
         func,
         call,
         |inst| {
+            if let Err(s) = check_count(inst, func, "nvr", nvr) {
+                return s;
+            }
             // SAFETY: the importer passes `nvr` value references.
             let Some(vrs) = (unsafe { in_slice(vr, nvr) }) else {
                 return null_args(inst, func);
