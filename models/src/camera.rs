@@ -6,6 +6,10 @@
 //! [`reconstruct`] is the exact inverse. [`Camera::capture`] queues frame k and releases frame
 //! k − r with its capture time, so the measurement of t_k reaches the controller at t_{k+r}.
 //! Optional seeded Gaussian pixel noise (off by default) comes from [`NoiseRng`].
+//!
+//! The whole mutable state of a camera (generator, latency buffer, frame counter) is a small
+//! [`CameraState`] of at most r frames: [`Camera::state`] takes it and [`Camera::restore`]
+//! puts it back exactly, so a run continued from a restored state is bit-identical.
 
 use nalgebra::{Matrix3, Vector3};
 use std::collections::VecDeque;
@@ -33,6 +37,12 @@ pub enum CameraError {
         value: f64,
         /// Simulation time.
         t: f64,
+    },
+    /// A state snapshot that no camera with these parameters can be in.
+    #[error("camera: cannot restore the state: {why}")]
+    BadState {
+        /// What is inconsistent.
+        why: String,
     },
     /// A measurement that cannot be inverted (d ≤ 0 or not finite).
     #[error(
@@ -285,6 +295,32 @@ impl NoiseRng {
         self.spare = Some(r * s);
         r * c
     }
+
+    /// The exact generator state: the splitmix64 counter and the Box–Muller value kept for the
+    /// next [`NoiseRng::normal`] (physics.md §6.2 noise). 17 bytes of information.
+    pub fn state(&self) -> NoiseRngState {
+        NoiseRngState {
+            counter: self.state,
+            spare: self.spare,
+        }
+    }
+
+    /// The generator in state `s`: it draws exactly what the one `s` was taken from draws next.
+    pub fn from_state(s: NoiseRngState) -> Self {
+        Self {
+            state: s.counter,
+            spare: s.spare,
+        }
+    }
+}
+
+/// Snapshot of a [`NoiseRng`] (see [`NoiseRng::state`]).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct NoiseRngState {
+    /// splitmix64 counter (the seed before the first draw).
+    pub counter: u64,
+    /// Second Box–Muller normal not yet returned, if any.
+    pub spare: Option<f64>,
 }
 
 /// A released frame: the measurement of frame `index`, captured at `t_capture`.
@@ -296,6 +332,19 @@ pub struct Frame {
     pub t_capture: f64,
     /// The (possibly noisy) measurement.
     pub measurement: Measurement,
+}
+
+/// Everything a [`Camera`] changes while it runs (physics.md §6.2): noise generator, the
+/// frames waiting in the latency buffer (at most r, oldest first) and the number of captures.
+/// Its size does not grow with the run length.
+#[derive(Debug, Clone, PartialEq)]
+pub struct CameraState {
+    /// The noise generator.
+    pub rng: NoiseRngState,
+    /// Frames captured but not released yet, oldest first (at most r).
+    pub queue: Vec<Frame>,
+    /// Frames captured so far (the index of the next one).
+    pub captured: u64,
 }
 
 /// The camera unit: capture, noise and the r-frame latency buffer (physics.md §6.2).
@@ -322,6 +371,58 @@ impl Camera {
     /// The parameters.
     pub fn params(&self) -> &CameraParams {
         &self.params
+    }
+
+    /// The noise generator (physics.md §6.2), e.g. to snapshot it with [`NoiseRng::state`].
+    pub fn rng(&self) -> &NoiseRng {
+        &self.rng
+    }
+
+    /// Replaces the noise generator, e.g. by [`NoiseRng::from_state`] of a saved state.
+    pub fn set_rng(&mut self, rng: NoiseRng) {
+        self.rng = rng;
+    }
+
+    /// Snapshot of the mutable state (physics.md §6.2): generator, latency buffer, counter.
+    /// At most r frames, so its size is bounded for any run length.
+    pub fn state(&self) -> CameraState {
+        CameraState {
+            rng: self.rng.state(),
+            queue: self.queue.iter().copied().collect(),
+            captured: self.captured,
+        }
+    }
+
+    /// Puts back a snapshot taken by [`Camera::state`] of a camera with the same parameters:
+    /// every later [`Camera::capture`] and [`Camera::measure`] gives bit-identical results.
+    /// Errors (and leaves `self` unchanged) if the buffer holds more than r frames or its
+    /// indices are not the consecutive frames just before `captured`.
+    pub fn restore(&mut self, state: &CameraState) -> Result<(), CameraError> {
+        let n = state.queue.len() as u64;
+        if state.queue.len() > self.params.latency {
+            return Err(CameraError::BadState {
+                why: format!(
+                    "{n} frames in the latency buffer, at most r = {}",
+                    self.params.latency
+                ),
+            });
+        }
+        let first = state.captured.checked_sub(n);
+        let consecutive =
+            first.is_some_and(|first| (first..).zip(&state.queue).all(|(k, f)| f.index == k));
+        if !consecutive {
+            return Err(CameraError::BadState {
+                why: format!(
+                    "the buffered frames are not the {n} frames before frame {}",
+                    state.captured
+                ),
+            });
+        }
+        self.rng = NoiseRng::from_state(state.rng);
+        self.queue.clear();
+        self.queue.extend(state.queue.iter().copied());
+        self.captured = state.captured;
+        Ok(())
     }
 
     /// Measurement of the ball at `ball_w` seen from the platform at `platform_w`, with noise if
@@ -503,5 +604,61 @@ mod tests {
             ..p
         };
         assert!(Camera::new(bad).is_err());
+    }
+
+    #[test]
+    fn state_snapshot_restores_exactly() {
+        let p = CameraParams {
+            noise: NoiseParams {
+                enabled: true,
+                ..NoiseParams::default()
+            },
+            latency: 3,
+            ..CameraParams::default()
+        };
+        let platform = Vector3::new(0.01, 0.0, -0.75);
+        let ball =
+            |k: u64| p.camera_position(&platform) + Vector3::new(0.001 * k as f64, 0.0, -0.4);
+        let run = |cam: &mut Camera, ks: std::ops::Range<u64>| -> Vec<Option<Frame>> {
+            ks.map(|k| {
+                cam.capture(k as f64 / 120.0, &ball(k), &platform)
+                    .expect("finite")
+            })
+            .collect()
+        };
+        let mut cam = Camera::new(p).expect("valid");
+        // 5 captures = 15 normals: the Box–Muller spare is pending in the snapshot.
+        run(&mut cam, 0..5);
+        let s = cam.state();
+        assert!(s.rng.spare.is_some() && s.queue.len() == 3 && s.captured == 5);
+        let first = run(&mut cam, 5..50);
+        let mut fresh = Camera::new(p).expect("valid");
+        fresh.restore(&s).expect("consistent");
+        assert_eq!(run(&mut fresh, 5..50), first);
+        assert_eq!(fresh, cam);
+        // Inconsistent snapshots are refused and change nothing.
+        let before = fresh.clone();
+        let too_long = CameraState {
+            queue: [s.queue.clone(), s.queue.clone()].concat(),
+            ..s.clone()
+        };
+        assert!(matches!(
+            fresh.restore(&too_long),
+            Err(CameraError::BadState { .. })
+        ));
+        let gap = CameraState {
+            captured: 9,
+            ..s.clone()
+        };
+        assert!(fresh.restore(&gap).is_err());
+        assert_eq!(fresh, before);
+        // The generator alone.
+        let mut rng = NoiseRng::new(11);
+        rng.normal();
+        let mut copy = NoiseRng::from_state(rng.state());
+        assert_eq!(
+            (0..7).map(|_| rng.normal().to_bits()).collect::<Vec<_>>(),
+            (0..7).map(|_| copy.normal().to_bits()).collect::<Vec<_>>()
+        );
     }
 }

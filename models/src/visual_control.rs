@@ -21,6 +21,10 @@
 //! and keeps the reference velocity (u = v_ref, which with either interface gives a_m = 0). Once
 //! tracking has started, a missing or invalid frame holds (u = 0) and restarts the estimator.
 //! The dynamic target advances every tick: `p*(k+1) = p*(k) + T v*(k)`.
+//!
+//! The whole mutable state between ticks is a [`VcState`] of fixed maximum size (target, the
+//! estimator's last frame and estimate, at most [`POSE_BUFFER_LEN`] poses, the started flag):
+//! [`VisualController::state`] takes it and [`VisualController::restore`] puts it back exactly.
 
 use crate::camera::{CameraError, CameraParams, Frame, reconstruct};
 use crate::delta::{Delta, DeltaError};
@@ -28,8 +32,8 @@ use nalgebra::{Matrix3, Vector3};
 use std::collections::VecDeque;
 use thiserror::Error;
 
-/// Number of past camera poses kept (needs at least r + 1).
-const POSE_BUFFER_LEN: usize = 16;
+/// Number of past camera poses kept (needs at least r + 1), the bound of [`VcState::poses`].
+pub const POSE_BUFFER_LEN: usize = 16;
 /// Two times closer than this (s) are the same instant (1/6000 s grid, exact ticks).
 const TIME_MATCH: f64 = 1e-9;
 
@@ -84,6 +88,12 @@ pub enum VcError {
         /// The camera error.
         #[source]
         source: CameraError,
+    },
+    /// A state snapshot that no controller can be in.
+    #[error("visual controller: cannot restore the state: {why}")]
+    BadState {
+        /// What is inconsistent.
+        why: String,
     },
     /// Forward kinematics or Jacobian of the measured joints failed.
     #[error("visual controller at t = {t}: {source}")]
@@ -218,6 +228,22 @@ impl VcStatus {
                     HoldReason::IllConditioned => 4,
                 }
             }
+        }
+    }
+
+    /// Inverse of [`VcStatus::code`] (`None` for a code that is none of them).
+    pub fn from_code(code: i32) -> Option<VcStatus> {
+        let hold = |r| Some(VcStatus::Hold(r));
+        match code {
+            0 => Some(VcStatus::Waiting),
+            1 => Some(VcStatus::Tracking),
+            2 => Some(VcStatus::Scaled),
+            10 => hold(HoldReason::NoEstimate),
+            11 => hold(HoldReason::OutsideWorkspace),
+            12 => hold(HoldReason::Unreachable),
+            13 => hold(HoldReason::Singular),
+            14 => hold(HoldReason::IllConditioned),
+            _ => None,
         }
     }
 }
@@ -463,6 +489,23 @@ impl Estimator {
     }
 }
 
+/// Everything a [`VisualController`] changes from tick to tick (physics.md §6.2–§6.4), of
+/// bounded size whatever the run length: at most 3 + 4 + 6 + 4 × [`POSE_BUFFER_LEN`] numbers.
+#[derive(Debug, Clone, PartialEq)]
+pub struct VcState {
+    /// Target ^C p*(k) of the next tick (m); advances by T v* each tick under the dynamic law.
+    pub p_star: Vector3<f64>,
+    /// Capture time and world position of the estimator's last frame (eq. (71)), if any.
+    pub last_frame: Option<(f64, Vector3<f64>)>,
+    /// The estimator's last estimate (p̂, v̂) in W (α–β prediction base), if any.
+    pub estimate: Option<(Vector3<f64>, Vector3<f64>)>,
+    /// Camera positions ^W p_C at the last visual ticks, oldest first: (t_k, ^W p_C(t_k)),
+    /// at most [`POSE_BUFFER_LEN`] (§6.2, the pose at capture time).
+    pub poses: Vec<(f64, Vector3<f64>)>,
+    /// Tracking has started (a missing frame now holds instead of waiting).
+    pub started: bool,
+}
+
 /// Visual controller state: target, estimator, pose buffer (physics.md §6.2–§6.5).
 #[derive(Debug, Clone, PartialEq)]
 pub struct VisualController {
@@ -499,6 +542,40 @@ impl VisualController {
     /// The settings.
     pub fn config(&self) -> &VcConfig {
         &self.config
+    }
+
+    /// Snapshot of the state between ticks (physics.md §6.2–§6.4); bounded size, no history.
+    pub fn state(&self) -> VcState {
+        VcState {
+            p_star: self.p_star,
+            last_frame: self.estimator.last,
+            estimate: self.estimator.filtered,
+            poses: self.poses.iter().copied().collect(),
+            started: self.started,
+        }
+    }
+
+    /// Puts back a snapshot taken by [`VisualController::state`] of a controller with the same
+    /// settings: every later tick gives bit-identical outputs. Errors (and leaves `self`
+    /// unchanged) if the pose buffer holds more than [`POSE_BUFFER_LEN`] poses.
+    pub fn restore(&mut self, state: &VcState) -> Result<(), VcError> {
+        if state.poses.len() > POSE_BUFFER_LEN {
+            return Err(VcError::BadState {
+                why: format!(
+                    "{} poses in the buffer, at most {POSE_BUFFER_LEN}",
+                    state.poses.len()
+                ),
+            });
+        }
+        self.p_star = state.p_star;
+        self.estimator = Estimator {
+            last: state.last_frame,
+            filtered: state.estimate,
+        };
+        self.poses.clear();
+        self.poses.extend(state.poses.iter().copied());
+        self.started = state.started;
+        Ok(())
     }
 
     /// One visual tick on the delta robot: `^W p_C(t_k) = FK(θ) + ^E p_C`, J⁻¹(θ) for the joint
@@ -1109,5 +1186,83 @@ mod tests {
             vc.step(&delta, &input),
             Err(VcError::NonFinite { what: "theta", .. })
         ));
+    }
+
+    #[test]
+    fn state_snapshot_restores_exactly() {
+        for estimator in [
+            VelocityEstimator::FirstDifference,
+            VelocityEstimator::AlphaBeta {
+                alpha: 0.5,
+                beta: 0.1,
+            },
+        ] {
+            let cfg = VcConfig {
+                law: Law::Dynamic,
+                estimator,
+                ..config(3)
+            };
+            let p_b0 = Vector3::new(0.05, -0.02, -1.2);
+            let v_b = Vector3::new(0.3, -0.2, 0.1);
+            let mut camera = Camera::new(cfg.camera).expect("valid");
+            let mut vc = VisualController::new(cfg).expect("valid");
+            let mut p_c = p_b0 - cfg.camera.r_wc * cfg.p_star;
+            let tick = |k: usize,
+                        camera: &mut Camera,
+                        vc: &mut VisualController,
+                        p_c: &mut Vector3<f64>| {
+                let t = k as f64 / 120.0;
+                let p_b = p_b0 + v_b * t;
+                let frame = camera
+                    .capture(t, &p_b, &(*p_c - cfg.camera.p_ec))
+                    .expect("finite");
+                let input = VcInput {
+                    t,
+                    // A missing frame at k = 30 exercises the hold and estimator reset.
+                    frame: frame.filter(|_| k != 30),
+                    theta: Vector3::zeros(),
+                    p_ref: *p_c - cfg.camera.p_ec,
+                    v_ref: Vector3::zeros(),
+                    v_star: Vector3::new(0.01, 0.0, -0.02),
+                };
+                let out = vc
+                    .step_with_pose(&input, p_c, None, |_| None)
+                    .expect("valid tick");
+                *p_c += out.u * T;
+                out
+            };
+            for k in 0..25 {
+                tick(k, &mut camera, &mut vc, &mut p_c);
+            }
+            let (s, cam_s, p_c_s) = (vc.state(), camera.state(), p_c);
+            assert!(s.started && s.poses.len() == POSE_BUFFER_LEN && s.estimate.is_some());
+            let first: Vec<VcOutput> = (25..200)
+                .map(|k| tick(k, &mut camera, &mut vc, &mut p_c))
+                .collect();
+            assert!(vc.state().poses.len() <= POSE_BUFFER_LEN);
+            let mut fresh = VisualController::new(cfg).expect("valid");
+            fresh.restore(&s).expect("consistent");
+            camera.restore(&cam_s).expect("consistent");
+            p_c = p_c_s;
+            let again: Vec<VcOutput> = (25..200)
+                .map(|k| tick(k, &mut camera, &mut fresh, &mut p_c))
+                .collect();
+            assert_eq!(again, first);
+            assert_eq!(fresh, vc);
+            let too_many = VcState {
+                poses: vec![(0.0, Vector3::zeros()); POSE_BUFFER_LEN + 1],
+                ..s
+            };
+            assert!(matches!(
+                fresh.restore(&too_many),
+                Err(VcError::BadState { .. })
+            ));
+            assert_eq!(fresh, vc);
+        }
+        for code in [0, 1, 2, 10, 11, 12, 13, 14] {
+            let status = VcStatus::from_code(code).expect("a status code");
+            assert_eq!(status.code(), code);
+        }
+        assert_eq!(VcStatus::from_code(3), None);
     }
 }

@@ -6,11 +6,15 @@ holds the quantisation warnings and the FMUs' messages, goes to the process's st
 Measured facts (fmi-notes.md §4 has the parser/algorithm references):
 - a component's step is factor * base with factor = floor(hint / base): robotenis.ssp's 1/120 s
   hint with base 0.0005 s becomes 16 * 0.5 ms = 0.008 s, i.e. 125 Hz instead of 120 Hz;
-- our periodic FMUs (camera, visual_controller, trajectory_planner) have a fixed period of 1/120 s
-  and no period parameter, so they reject that 8 ms fmi2DoStep: libcosim cannot run robotenis.ssp
-  (the run stops at t = 0). No base step helps: 1/120 and 1/2000 s share no nanosecond grid
+- our periodic FMUs (camera, visual_controller, trajectory_planner) have a period of 1/120 s by
+  default (a fixed `period` parameter), so they reject that 8 ms fmi2DoStep: libcosim cannot run
+  robotenis.ssp as packaged (the run stops at t = 0). No base step helps: 1/120 and 1/2000 s share no nanosecond grid
   (their gcd 1/6000 s is truncated to 166666 ns);
 - a connection transfers only every lcm(f_src, f_dst) base steps;
+- with the three at period = 8 ms (dc:Rate 1/125, osp:StepSizeHint 0.008, ssv ParameterBinding
+  period = 0.008, which libcosim applies) libcosim runs robotenis and transfers at the same
+  instants as mrsim's jacobi (lcm(1, 16) = 16 base steps); the visual loop amplifies libcosim's
+  ulp-level t/h differences from 1e-15 to ~1e-3 rad over 1 s (numbers in the test);
 - with commensurate rates (the joint loop at 0.5 ms) libcosim equals mrsim --algorithm jacobi up to
   libcosim's step sizes: it passes h = t_(k+1) - t_k computed in doubles from integer-ns time
   points, which alternates 1 ulp around 0.0005 (0.0004999999999999996 at t = 4 ms).
@@ -173,3 +177,99 @@ def test_libcosim_runs_observers_ssp_as_packaged_and_agrees_with_mrsim(fmu_dir, 
         np.testing.assert_allclose(v, mr[s][idx], rtol=0, atol=1e-9, err_msg=s)
     # Fig. 15 under libcosim too (threshold from the figure).
     assert lc["signals"]["riemannian.e_R"]["v"][-1] < 0.02
+
+
+VISUAL = ("camera", "visual_controller", "planner")
+
+
+def _robotenis_at(fmu_dir, tmp_path, period: F):
+    """robotenis.ssp with camera, visual_controller and planner at `period` instead of 1/120 s:
+    their dc:Rate (mrsim) and osp:StepSizeHint (libcosim) annotations, and a `period`
+    ParameterBinding (read by both) so that the FMUs accept that step."""
+    import xml.etree.ElementTree as ET
+
+    from interop_util import NS, extract_ssp
+
+    d = tmp_path / "robotenis_8ms"
+    ssd = extract_ssp(fmu_dir / "robotenis.ssp", d)
+    ns = dict(NS, dc="urn:delta-cosim:ssp:rate")
+    for prefix, uri in ns.items():
+        ET.register_namespace(prefix, uri)  # libcosim matches the literal prefixes
+    tree = ET.parse(ssd)
+    q = lambda tag: "{%s}%s" % (ns[tag.split(":")[0]], tag.split(":")[1])  # noqa: E731
+    for comp in tree.getroot().iterfind("ssd:System/ssd:Elements/ssd:Component", NS):
+        name = comp.get("name")
+        if name not in VISUAL:
+            continue
+        comp.find("ssd:Annotations//dc:Rate", ns).set("period", f"{period.numerator}/{period.denominator}")
+        comp.find("ssd:Annotations//osp:StepSizeHint", ns).set("value", repr(float(period)))
+        connectors = comp.find("ssd:Connectors", NS)
+        c = ET.SubElement(connectors, q("ssd:Connector"), name="period", kind="parameter")
+        ET.SubElement(c, q("ssc:Real"))
+        params = comp.find("ssd:ParameterBindings/ssd:ParameterBinding/ssd:ParameterValues/"
+                           "ssv:ParameterSet/ssv:Parameters", NS)
+        if params is None:  # camera and planner have none: a binding before the Annotations
+            pb = ET.Element(q("ssd:ParameterBindings"))
+            comp.insert(list(comp).index(comp.find("ssd:Annotations", NS)), pb)
+            vals = ET.SubElement(ET.SubElement(pb, q("ssd:ParameterBinding")), q("ssd:ParameterValues"))
+            pset = ET.SubElement(vals, q("ssv:ParameterSet"), version="1.0", name=name)
+            params = ET.SubElement(pset, q("ssv:Parameters"))
+        p = ET.SubElement(params, q("ssv:Parameter"), name="period")
+        ET.SubElement(p, q("ssv:Real"), value=repr(float(period)))
+    tree.write(ssd, xml_declaration=True, encoding="UTF-8")
+    return zip_ssp(d, tmp_path / "robotenis_8ms.ssp")
+
+
+ROBOTENIS_SIGNALS = ["delta.theta" + j for j in J] + ["joint_controller.tau" + j for j in J]
+
+
+def test_libcosim_runs_the_commensurate_8_ms_robotenis_and_agrees_with_mrsim_jacobi(fmu_dir, mrsim, tmp_path):
+    ssp = _robotenis_at(fmu_dir, tmp_path, F(1, 125))
+    sigs = ROBOTENIS_SIGNALS + ["camera.t_capture", "planner.t0"]
+    lc, log = libcosim(ssp, 1.0, sigs, tmp_path)
+    assert lc["ok"] is True and abs(lc["time"] - 1.0) < 1e-12, log[-3000:]
+    assert "Effective step size" not in log  # 8 ms = 16 x 0.5 ms exactly
+    mr, _ = run_mrsim(mrsim, ssp, tmp_path / "rt8.csv", "--stop", "1", "--algorithm", "jacobi",
+                      "--output-interval", "1/2000", "--signals", ",".join(sigs))
+    # The period parameter reached the FMUs in both masters: they step every 8 ms (libcosim's
+    # observer samples a slave after each of its steps) and frames are captured 8 ms apart.
+    for comp_sig in ("camera.t_capture", "planner.t0"):
+        t = np.array(lc["signals"][comp_sig]["t"])
+        np.testing.assert_allclose(np.diff(t), 0.008, rtol=0, atol=1e-12)
+    tc = np.unique(mr["camera.t_capture"])
+    np.testing.assert_allclose(np.diff(tc), 0.008, rtol=0, atol=1e-15)
+    # Both masters transfer at the same instants here: every connection joins a 0.5 ms side and
+    # an 8 ms side, lcm(1, 16) = 16 base steps = every step of the 8 ms side, which is when mrsim's
+    # jacobi transfers too. The frames (capture times) are identical, bit for bit.
+    lt = np.array(lc["signals"]["camera.t_capture"]["v"])
+    li = np.rint(np.array(lc["signals"]["camera.t_capture"]["t"]) * 2000).astype(int)
+    np.testing.assert_array_equal(lt, mr["camera.t_capture"][li])
+    diffs = {}
+    for s in ROBOTENIS_SIGNALS:
+        t = np.array(lc["signals"][s]["t"])
+        v = np.array(lc["signals"][s]["v"])
+        assert len(t) == 2000  # 0 .. 0.9995 s (libcosimpy drops the last sample)
+        idx = np.rint(t * 2000).astype(int)
+        np.testing.assert_array_equal(idx, np.arange(2000))
+        d = np.abs(v - mr[s][idx])
+        diffs[s] = (float(d[t <= 0.3].max()), float(d.max()))
+        # The only difference is libcosim's ulp-wobbling t and h (as on the joint loop), and the
+        # visual loop amplifies it about tenfold every 35 ms: measured on tau[1] 4.4e-15 N.m by
+        # 0.1 s, 2.2e-10 by 0.3 s, 2.7e-9 by 0.4 s, 3.5e-5 by 0.6 s, 9.3 N.m by 1 s; on theta[1]
+        # 3.7e-14 rad by 0.3 s, 1.3e-3 by 1 s. Brief's 1e-9 holds up to 0.3 s.
+        np.testing.assert_allclose(v[t <= 0.3], mr[s][idx][t <= 0.3], rtol=0, atol=1e-9, err_msg=s)
+    print("libcosim vs mrsim jacobi, robotenis at 8 ms, max |diff| (t <= 0.3 s, t <= 1 s):", diffs)
+    # Over the whole second: the same trajectory to 1e-2 rad (measured 2.8e-3 on theta[3]).
+    for j in J:
+        s = "delta.theta" + j
+        t = np.array(lc["signals"][s]["t"])
+        np.testing.assert_allclose(lc["signals"][s]["v"], mr[s][np.rint(t * 2000).astype(int)],
+                                   rtol=0, atol=1e-2)
+    # The loop really moved (the robot follows the ball on its 0.15 m circle).
+    assert np.ptp(mr["delta.theta[1]"]) > 0.5
+    # Contrast: the packaged 1/120 s robotenis under mrsim's default sample-and-hold.
+    sh, _ = run_mrsim(mrsim, fmu_dir / "robotenis.ssp", tmp_path / "rt120.csv", "--stop", "1",
+                      "--output-interval", "1/2000", "--signals", ",".join(ROBOTENIS_SIGNALS))
+    contrast = {s: float(np.max(np.abs(sh[s] - mr[s]))) for s in ROBOTENIS_SIGNALS}
+    print("mrsim sample-and-hold 1/120 s vs mrsim jacobi 8 ms, max |diff|:", contrast)
+    assert all(contrast["delta.theta" + j] > 1e-3 for j in J)  # a different system, not round-off

@@ -265,6 +265,14 @@ fn camera_matches_models_and_noise_is_seeded() {
 /// The models-only loop of camera, visual controller and planner on a kinematic platform
 /// (P = p_ref), the ball at constant velocity, sampled as `models::closed_loop` does.
 fn models_loop(n: usize) -> Vec<(VcInput, VcOutput, Vector3<f64>)> {
+    models_loop_with(n, |_| BallMode::ConstantVelocity)
+}
+
+/// [`models_loop`] with the ball in the mode `mode(p_b0)`, p_b0 its start near the target.
+fn models_loop_with(
+    n: usize,
+    mode: impl Fn(Vector3<f64>) -> BallMode,
+) -> Vec<(VcInput, VcOutput, Vector3<f64>)> {
     let delta = DeltaParams::default().validate().unwrap();
     let cfg = VcConfig::default();
     let (mut camera, mut vc) = (
@@ -276,14 +284,7 @@ fn models_loop(n: usize) -> Vec<(VcInput, VcOutput, Vector3<f64>)> {
     let p_b0 = cfg.camera.camera_position(&home)
         + cfg.camera.r_wc * cfg.p_star
         + Vector3::new(0.01, -0.005, 0.0);
-    let mut ball = Ball::new(
-        BallMode::ConstantVelocity,
-        BallParams::default(),
-        0.0,
-        p_b0,
-        BALL_V,
-    )
-    .unwrap();
+    let mut ball = Ball::new(mode(p_b0), BallParams::default(), 0.0, p_b0, BALL_V).unwrap();
     (0..n)
         .map(|k| {
             let t = k as f64 / 120.0;
@@ -516,4 +517,161 @@ fn bad_parameters_fail_at_exit_initialization() {
     let mut f = Fmu::new("ball", "ball_bad_mode");
     f.set_int("mode", 4);
     assert!(f.init().is_err(), "mode 4 accepted");
+}
+
+/// The serialised FMU state of `f` now.
+fn serialized(f: &mut Fmu) -> Vec<u8> {
+    let s = f.inst.get_fmu_state().unwrap();
+    f.inst.serialize_fmu_state(&s).unwrap()
+}
+
+/// A fresh instance of `name` set to the serialised state `bytes`.
+fn restored(name: &str, instance: &str, setup: impl Fn(&mut Fmu), bytes: &[u8]) -> Fmu {
+    let mut b = Fmu::new(name, instance);
+    setup(&mut b);
+    b.init().unwrap();
+    let s = b.inst.deserialize_fmu_state(bytes).unwrap();
+    b.inst.set_fmu_state(&s).ok().unwrap();
+    b
+}
+
+/// The camera's outputs after setting the inputs of tick k of [`scene`] (bit patterns).
+fn camera_tick(f: &mut Fmu, k: usize) -> ([u64; 4], bool, i32) {
+    let (platform, ball) = scene(k % 200);
+    f.set3("P", &platform);
+    f.set3("p_ball", &ball);
+    let x = ["u", "v", "d", "t_capture"].map(|n| f.real(n).to_bits());
+    let out = (x, f.boolean("valid"), f.int("frame"));
+    f.step(k as f64 / 120.0, T);
+    out
+}
+
+/// Camera FMU with noise (the generator is state): step, save, step, restore, step again
+/// gives the same bits; the state serialised after 10,000 ticks is as small as after 100
+/// and continues bit-identically in a fresh instance (no replayed history).
+#[test]
+fn camera_state_round_trips_exactly_and_stays_bounded() {
+    let setup = |f: &mut Fmu| {
+        f.set_bool("noise", true);
+        f.set_int("seed", 42);
+        f.set_int("latency", 3);
+    };
+    let mut f = Fmu::new("camera", "camera_state");
+    setup(&mut f);
+    f.init().unwrap();
+    let mut sizes = Vec::new();
+    let mut k = 0;
+    for stop in [5usize, 100, 1_000, 10_000] {
+        while k < stop {
+            camera_tick(&mut f, k);
+            k += 1;
+        }
+        sizes.push(serialized(&mut f).len());
+        // In memory: save, 7 ticks, restore, the same 7 ticks again.
+        let s = f.inst.get_fmu_state().unwrap();
+        let first: Vec<_> = (k..k + 7).map(|j| camera_tick(&mut f, j)).collect();
+        f.inst.set_fmu_state(&s).ok().unwrap();
+        let again: Vec<_> = (k..k + 7).map(|j| camera_tick(&mut f, j)).collect();
+        assert_eq!(again, first, "camera: restored in memory at k = {k}");
+        // Serialised into a fresh instance.
+        let bytes = serialized(&mut f);
+        let mut b = restored("camera", &format!("camera_state_{k}"), setup, &bytes);
+        let ahead: Vec<_> = (k + 7..k + 30).map(|j| camera_tick(&mut f, j)).collect();
+        let fresh: Vec<_> = (k + 7..k + 30).map(|j| camera_tick(&mut b, j)).collect();
+        assert_eq!(fresh, ahead, "camera: deserialised at k = {}", k + 7);
+        k += 30;
+    }
+    println!("camera serialised FMU state after 5, 100, 1000, 10000 ticks: {sizes:?} bytes");
+    assert!(
+        sizes[1..].iter().all(|&n| n == sizes[1]) && sizes[1] < 2048,
+        "camera state must not grow: {sizes:?}"
+    );
+}
+
+/// The visual controller's outputs after setting the inputs `i` (bit patterns).
+fn vc_tick(f: &mut Fmu, i: &VcInput) -> (Vec<u64>, i32, i32, bool) {
+    set_vc_inputs(f, i);
+    let x = ["p_f", "u_cmd", "e_hat"]
+        .iter()
+        .flat_map(|n| f.get3(n).iter().map(|x| x.to_bits()).collect::<Vec<_>>())
+        .collect();
+    let out = (x, f.int("n"), f.int("status"), f.boolean("hold"));
+    f.step(i.t, T);
+    out
+}
+
+/// Visual controller FMU tracking a ball on a circle for 10,050 ticks (84 s) against the
+/// models: step, save, step, restore, step again gives the same bits; the serialised state is
+/// the same size after 100 and 10,000 ticks (the old replay format grew by ~150 bytes a tick)
+/// and continues bit-identically in a fresh instance.
+#[test]
+fn visual_controller_state_round_trips_exactly_and_stays_bounded() {
+    let circle = |p_b0: Vector3<f64>| {
+        BallMode::Circle(Circle {
+            center: p_b0,
+            radius: 0.02,
+            angular_rate: 2.0,
+            e1: Vector3::x(),
+            e2: Vector3::y(),
+            phase0: 0.0,
+            spin_up: 0.0,
+        })
+    };
+    let reference = models_loop_with(10_050, circle);
+    assert!(
+        reference[100..]
+            .iter()
+            .all(|(_, o, _)| o.status == VcStatus::Tracking),
+        "the circle is tracked throughout"
+    );
+    let mut f = Fmu::new("visual_controller", "vc_state");
+    f.init().unwrap();
+    let mut sizes = Vec::new();
+    let mut k = 0;
+    for stop in [3usize, 100, 1_000, 10_000] {
+        while k < stop {
+            let (input, expected, _) = &reference[k];
+            set_vc_inputs(&mut f, input);
+            check_vc(&mut f, expected, k);
+            f.step(input.t, T);
+            k += 1;
+        }
+        sizes.push(serialized(&mut f).len());
+        let s = f.inst.get_fmu_state().unwrap();
+        let first: Vec<_> = (k..k + 7)
+            .map(|j| vc_tick(&mut f, &reference[j].0))
+            .collect();
+        f.inst.set_fmu_state(&s).ok().unwrap();
+        let again: Vec<_> = (k..k + 7)
+            .map(|j| vc_tick(&mut f, &reference[j].0))
+            .collect();
+        assert_eq!(
+            again, first,
+            "visual controller: restored in memory at k = {k}"
+        );
+        let bytes = serialized(&mut f);
+        let mut b = restored(
+            "visual_controller",
+            &format!("vc_state_{k}"),
+            |_| {},
+            &bytes,
+        );
+        for (j, (input, expected, _)) in reference.iter().enumerate().take(k + 30).skip(k + 7) {
+            set_vc_inputs(&mut b, input);
+            check_vc(&mut b, expected, j);
+            assert_eq!(
+                vc_tick(&mut b, input),
+                vc_tick(&mut f, input),
+                "visual controller: deserialised, k = {j}"
+            );
+        }
+        k += 30;
+    }
+    println!(
+        "visual_controller serialised FMU state after 3, 100, 1000, 10000 ticks: {sizes:?} bytes"
+    );
+    assert!(
+        sizes[1..].iter().all(|&n| n == sizes[1]) && sizes[1] < 4096,
+        "visual controller state must not grow: {sizes:?}"
+    );
 }

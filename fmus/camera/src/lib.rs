@@ -4,22 +4,29 @@
 //! - Outputs, all state (no direct feedthrough): the frame released at the communication point,
 //!   `u`, `v`, `d` (px), `valid`, its capture time `t_capture` (s) and index `frame` (−1 and
 //!   zeros before the first release, at t_0 … t_{r−1}).
-//! - Periodic, T = 1/120 s. `latency` r ≥ 1 frames, `^W R_C` = diag(1, −1, −1) (looking down).
+//! - Periodic: `period` T (s, default 1/120; fmi2DoStep accepts only that step, e.g. 0.008 for
+//!   a master on a 0.5 ms grid). `latency` r ≥ 1 frames, `^W R_C` = diag(1, −1, −1) (looking down).
 //!
 //! Update (the step from t_k): frame k is captured from the inputs at t_k,
 //! `^C p_b = ^C R_W (p_ball − (P + offset))`, `u = c_x + f X/Z`, `v = c_y + f Y/Z`,
 //! `d = 2 f ρ_b / sqrt(D² − ρ_b²)`, plus seeded Gaussian noise when `noise` is on
 //! (`models::camera::Camera::measure`). Output at t_{k+1}: frame k + 1 − r, the frame that
-//! `Camera::capture` releases at t_{k+1} in `models::closed_loop`.
-//! Errors: f, width, height or ball_radius ≤ 0, a negative sigma, latency < 1.
-//! FMU state: the latency buffer is kept here; the noise generator is restored by replaying
-//! its draws (`models::camera` does not expose its state).
+//! `Camera::capture` releases at t_{k+1} in `models::closed_loop`. The capture time of frame k
+//! is the communication point t_k the master passes to fmi2DoStep, so it is the master's clock
+//! for any period.
+//! Errors: f, width, height or ball_radius ≤ 0, a negative sigma, latency < 1, period ≤ 0.
+//! FMU state (bounded, no history): the noise generator's exact state
+//! (`models::camera::NoiseRng::state`, physics.md §6.2), the frame counter, the at most r − 1
+//! frames waiting in the latency buffer and the released frame: 83 + 49 (r − 1) bytes of model
+//! state (132 at r = 2) whatever the run length.
 
 use fmu_kit::{
     Model, ModelError, ModelInfo, StateReader, StateWriter, Values, Variability, Variable,
     export_fmi2,
 };
-use models::camera::{Camera, CameraError, CameraParams, Frame, Measurement, NoiseParams, project};
+use models::camera::{
+    Camera, CameraError, CameraParams, Frame, Measurement, NoiseParams, NoiseRng, NoiseRngState,
+};
 use nalgebra::Vector3;
 use std::collections::VecDeque;
 
@@ -43,17 +50,17 @@ const D: u32 = 22;
 const VALID: u32 = 23;
 const T_CAPTURE: u32 = 24;
 const FRAME: u32 = 25;
+const PERIOD: u32 = 26;
 
 /// The camera: measurement model, latency buffer, the released frame.
 #[derive(Clone, Debug)]
 pub struct CameraFmu {
     camera: Camera,
+    period: f64,
     latency: usize,
     queue: VecDeque<Frame>,
     released: Option<Frame>,
     captured: u64,
-    /// Captures that drew noise (three normals each), to restore the generator.
-    draws: u64,
 }
 
 fn param_error(e: CameraError) -> ModelError {
@@ -122,6 +129,7 @@ impl Model for CameraFmu {
         Variable::real("sigma_uv", SIGMA_UV).parameter().start(0.1).unit("px").desc("Noise standard deviation of u and v (>= 0)"),
         Variable::real("sigma_d", SIGMA_D).parameter().start(0.2).unit("px").desc("Noise standard deviation of d (>= 0)"),
         Variable::integer("seed", SEED).parameter().start_int(1).desc("Noise generator seed (same seed, same noise)"),
+        Variable::real("period", PERIOD).parameter().start(1.0 / 120.0).unit("s").desc("Frame period T (> 0); the only accepted step size"),
         Variable::real("P[1]", P[0]).input().start(0.0).unit("m").desc("Platform position x"),
         Variable::real("P[2]", P[1]).input().start(0.0).unit("m").desc("Platform position y"),
         Variable::real("P[3]", P[2]).input().start(-0.75).unit("m").desc("Platform position z"),
@@ -137,6 +145,12 @@ impl Model for CameraFmu {
     ];
 
     fn new(v: &Values) -> Result<Self, ModelError> {
+        let period = v.real(PERIOD);
+        if !(period.is_finite() && period > 0.0) {
+            return Err(ModelError::new(format!(
+                "parameter period = {period} is invalid: it must be finite and > 0 s"
+            )));
+        }
         let r = v.integer(LATENCY);
         let latency = usize::try_from(r).ok().filter(|&r| r >= 1).ok_or_else(|| {
             ModelError::new(format!(
@@ -164,21 +178,16 @@ impl Model for CameraFmu {
         let queue = VecDeque::with_capacity(latency);
         Ok(CameraFmu {
             camera,
+            period,
             latency,
             queue,
             released: None,
             captured: 0,
-            draws: 0,
         })
     }
 
     fn step(&mut self, v: &Values, t: f64, _: f64) -> Result<(), ModelError> {
         let (platform, ball) = (Vector3::from(v.reals(P)), Vector3::from(v.reals(P_BALL)));
-        let p = self.camera.params();
-        if p.noise.enabled && project(p, &p.to_camera(&ball, &p.camera_position(&platform))).d > 0.0
-        {
-            self.draws += 1;
-        }
         let measurement = self.camera.measure(&ball, &platform);
         self.queue.push_back(Frame {
             index: self.captured,
@@ -215,9 +224,16 @@ impl Model for CameraFmu {
         (vr == VALID).then_some(self.released.is_some_and(|f| f.measurement.valid))
     }
 
+    fn period(&self) -> Option<f64> {
+        Some(self.period)
+    }
+
     fn save_state(&self, w: &mut StateWriter) {
+        let rng = self.camera.rng().state();
+        w.u64(rng.counter);
+        w.bool(rng.spare.is_some());
+        w.f64(rng.spare.unwrap_or(0.0));
         w.u64(self.captured);
-        w.u64(self.draws);
         w.u64(self.queue.len() as u64);
         self.queue.iter().for_each(|f| frame_to(w, f));
         w.bool(self.released.is_some());
@@ -225,22 +241,29 @@ impl Model for CameraFmu {
     }
 
     fn load_state(&mut self, r: &mut StateReader<'_>) -> Result<(), ModelError> {
-        (self.captured, self.draws) = (r.u64()?, r.u64()?);
+        let counter = r.u64()?;
+        let (has_spare, spare) = (r.bool()?, r.f64()?);
+        let rng = NoiseRngState {
+            counter,
+            spare: has_spare.then_some(spare),
+        };
+        let captured = r.u64()?;
         let n = r.u64()?;
-        self.queue = (0..n).map(|_| frame_from(r)).collect::<Result<_, _>>()?;
-        self.released = if r.bool()? {
+        // The buffer holds at most r − 1 frames between steps (frame k + 1 − r is released).
+        if n >= self.latency as u64 {
+            return Err(ModelError::new(format!(
+                "serialized FMU state: {n} frames in the latency buffer, at most latency - 1 = {}",
+                self.latency - 1
+            )));
+        }
+        let queue = (0..n).map(|_| frame_from(r)).collect::<Result<_, _>>()?;
+        let released = if r.bool()? {
             Some(frame_from(r)?)
         } else {
             None
         };
-        // Replay the generator: each noisy capture drew three normals; any ball in view does.
-        let p = *self.camera.params();
-        let ball = p.camera_position(&Vector3::zeros())
-            + p.r_wc * Vector3::new(0.0, 0.0, 1.0 + 2.0 * p.ball_radius);
-        self.camera = Camera::new(p).map_err(param_error)?;
-        for _ in 0..self.draws {
-            self.camera.measure(&ball, &Vector3::zeros());
-        }
+        self.camera.set_rng(NoiseRng::from_state(rng));
+        (self.captured, self.queue, self.released) = (captured, queue, released);
         Ok(())
     }
 }

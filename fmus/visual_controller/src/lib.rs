@@ -8,7 +8,7 @@
 //! - Outputs at t_k (direct feedthrough): `p_f[1..3]` the planner target (m), `u_cmd[1..3]` the
 //!   camera velocity command (m/s), `status` (code below) and `hold` depend on every input;
 //!   `n` (λ = 1/(nT)) and `e_hat[1..3]` (m, 0 without an estimate) on the frame and theta only.
-//! - Periodic, T = 1/120 s. `^W R_C` = diag(1, −1, −1); the robot (H … r_b, eps_s, eps_N,
+//! - Periodic: `period` T (s, default 1/120; fmi2DoStep accepts only that step). `^W R_C` = diag(1, −1, −1); the robot (H … r_b, eps_s, eps_N,
 //!   kappa_max) and the camera (f … offset) have the names and defaults of delta_robot and camera.
 //!
 //! Output equations (`models::visual_control::VisualController::step`): `^W p_C(t_k) = FK(θ) +
@@ -21,9 +21,15 @@
 //! status: 0 waiting, 1 tracking, 2 scaled, 10 no estimate, 11 workspace, 12 unreachable,
 //! 13 singular, 14 ill-conditioned (`VcStatus::code`). `latency` r (1..=15, the pose buffer) is the
 //! camera's; the compensation uses each frame's own age t_k − t_capture, rT in the loop.
+//! Tick k is at t_k = t_start + k T, computed as t_start + (k p)/q with T = p/q the simplest
+//! fraction that rounds to T (1/120, 1/125 = 0.008 …), so t_k is the double the master's rational
+//! clock gives (k·50/6000 rounds as k/120 does); a T with no such fraction (q ≤ 10⁶) uses k·T.
+//! Errors: period ≤ 0, and the ranges of `models::visual_control::VcConfig::validate`.
 //! Outputs read with inputs that give no tick (the frame of the previous tick again, as an
 //! importer sees that reads right after fmi2DoStep) stay those of the last tick computed.
-//! FMU state: serialised as the inputs of every past tick, replayed on load.
+//! FMU state (bounded, no history): the start time, the tick count, the controller's
+//! `models::visual_control::VcState` (target p*, estimator, the at most 16 poses of the pose
+//! buffer, physics.md §6.2–§6.4) and the last outputs; at most 835 bytes for any run length.
 
 use fmu_kit::{
     Model, ModelError, ModelInfo, StateReader, StateWriter, Values, Variability, Variable,
@@ -32,8 +38,8 @@ use fmu_kit::{
 use models::camera::{CameraError, CameraParams, Frame, Measurement};
 use models::delta::{Delta, DeltaError, DeltaParams};
 use models::visual_control::{
-    Law, PlannerInterface, VcConfig, VcError, VcInput, VcOutput, VcStatus, VelocityEstimator,
-    VisualController, Workspace,
+    Law, POSE_BUFFER_LEN, PlannerInterface, VcConfig, VcError, VcInput, VcOutput, VcState,
+    VcStatus, VelocityEstimator, VisualController, Workspace,
 };
 use nalgebra::Vector3;
 
@@ -71,6 +77,7 @@ const N: u32 = 63;
 const STATUS: u32 = 64;
 const E_HAT: [u32; 3] = [65, 66, 67];
 const HOLD: u32 = 68;
+const PERIOD: u32 = 69;
 
 const MEAS: &[&str] = &[
     "u",
@@ -101,15 +108,52 @@ const ALL: &[&str] = &[
 /// θ_i = IK(home) of the default robot (physics.md §2.1), the start of the theta inputs.
 const THETA_HOME: f64 = 0.27373707754004495;
 
-/// The controller: robot model, controller state before the current point, its inputs so far.
+/// The controller: robot model, controller state before the current point, ticks so far.
 #[derive(Clone, Debug)]
 pub struct VisualControllerFmu {
     delta: Delta,
     vc: VisualController,
     v_star: Vector3<f64>,
     t_start: f64,
-    history: Vec<VcInput>,
+    /// Visual ticks stepped since `t_start` (the current point is t_start + ticks·T).
+    ticks: u64,
+    /// T = p/q exactly, when a fraction with q ≤ 10⁶ rounds to T.
+    fraction: Option<(u64, u64)>,
     out: Option<VcOutput>,
+}
+
+/// The simplest fraction p/q (q ≤ 10⁶, a continued-fraction convergent) whose quotient
+/// `p as f64 / q as f64` is exactly `x`: 1/120 for 1.0/120.0, 1/125 for 0.008.
+fn exact_fraction(x: f64) -> Option<(u64, u64)> {
+    const MAX_DEN: u64 = 1_000_000;
+    if !(x.is_finite() && x > 0.0) {
+        return None;
+    }
+    // Convergents h/k: h_{-2}/k_{-2} = 0/1, h_{-1}/k_{-1} = 1/0.
+    let (mut h0, mut h1, mut k0, mut k1) = (0u64, 1u64, 1u64, 0u64);
+    let mut r = x;
+    for _ in 0..64 {
+        let a = r.floor();
+        if a > MAX_DEN as f64 * 1e6 {
+            return None;
+        }
+        let a = a as u64;
+        let h = a.checked_mul(h1)?.checked_add(h0)?;
+        let k = a.checked_mul(k1)?.checked_add(k0)?;
+        if k > MAX_DEN {
+            return None;
+        }
+        if h as f64 / k as f64 == x {
+            return Some((h, k));
+        }
+        (h0, h1, k0, k1) = (h1, h, k1, k);
+        let rest = r - a as f64;
+        if rest <= 0.0 {
+            return None;
+        }
+        r = 1.0 / rest;
+    }
+    None
 }
 
 fn vec3(v: &Values, vrs: [u32; 3]) -> Vector3<f64> {
@@ -270,7 +314,7 @@ fn settings(v: &Values) -> Result<(DeltaParams, VcConfig), ModelError> {
             z_min,
             z_max,
         }),
-        ..VcConfig::default()
+        period: v.real(PERIOD),
     };
     Ok((robot, config))
 }
@@ -365,6 +409,7 @@ impl Model for VisualControllerFmu {
         Variable::real("workspace_radius", WS[0]).parameter().start(0.30).unit("m").desc("Workspace cylinder radius (physics.md §2.1)"),
         Variable::real("workspace_z_min", WS[1]).parameter().start(-0.95).unit("m").desc("Workspace lowest z"),
         Variable::real("workspace_z_max", WS[2]).parameter().start(-0.55).unit("m").desc("Workspace highest z"),
+        Variable::real("period", PERIOD).parameter().start(1.0 / 120.0).unit("s").desc("Visual period T (> 0); the only accepted step size"),
         Variable::real("u", U).input().start(0.0).unit("px").desc("Released frame: column of the ball centre"),
         Variable::real("v", V).input().start(0.0).unit("px").desc("Released frame: row of the ball centre"),
         Variable::real("d", D).input().start(0.0).unit("px").desc("Released frame: apparent diameter"),
@@ -394,6 +439,10 @@ impl Model for VisualControllerFmu {
     ];
 
     fn new(v: &Values) -> Result<Self, ModelError> {
+        let period = v.real(PERIOD);
+        if !(period.is_finite() && period > 0.0) {
+            return Err(bad("period", period, "finite and > 0 s"));
+        }
         let (robot, config) = settings(v)?;
         let delta = Delta::new(robot).map_err(delta_error)?;
         let vc = VisualController::new(config).map_err(vc_error)?;
@@ -403,7 +452,8 @@ impl Model for VisualControllerFmu {
             vc,
             v_star,
             t_start: 0.0,
-            history: Vec::new(),
+            ticks: 0,
+            fraction: exact_fraction(period),
             out: None,
         })
     }
@@ -414,8 +464,12 @@ impl Model for VisualControllerFmu {
     }
 
     fn outputs(&mut self, v: &Values) -> Result<(), ModelError> {
-        // The master's time k/R of this point exactly: n/120 is rounded once, as k/R is.
-        let t = self.t_start + self.history.len() as f64 / 120.0;
+        // The master's time k/R of this point exactly: n p/q is rounded once, as k/R is.
+        let t = self.t_start
+            + match self.fraction {
+                Some((p, q)) => (self.ticks * p) as f64 / q as f64,
+                None => self.ticks as f64 * self.vc.config().period,
+            };
         match self.tick(v, t) {
             Ok((_, _, out)) => self.out = Some(out),
             // Inputs that give no tick yet (the last frame again, read right after a step):
@@ -427,9 +481,12 @@ impl Model for VisualControllerFmu {
     }
 
     fn step(&mut self, v: &Values, t: f64, _: f64) -> Result<(), ModelError> {
-        let (vc, input, _) = self.tick(v, t)?;
+        let (vc, _, out) = self.tick(v, t)?;
         self.vc = vc;
-        self.history.push(input);
+        // The last tick computed: what reads at t + h show until new inputs give a new tick
+        // (a Jacobi master reads before it sets them; the frame is then the consumed one).
+        self.out = Some(out);
+        self.ticks += 1;
         Ok(())
     }
 
@@ -455,65 +512,135 @@ impl Model for VisualControllerFmu {
         (vr == HOLD).then_some(matches!(out.status, VcStatus::Hold(_)))
     }
 
+    fn period(&self) -> Option<f64> {
+        Some(self.vc.config().period)
+    }
+
     fn save_state(&self, w: &mut StateWriter) {
         w.f64(self.t_start);
-        w.u64(self.history.len() as u64);
-        for i in &self.history {
-            let f = i.frame.unwrap_or(Frame {
-                index: 0,
-                t_capture: 0.0,
-                measurement: Measurement {
-                    u: 0.0,
-                    v: 0.0,
-                    d: 0.0,
-                    valid: false,
-                },
-            });
-            let m = f.measurement;
-            w.f64s(&[i.t, f.t_capture, m.u, m.v, m.d]);
-            [i.theta, i.p_ref, i.v_ref, i.v_star]
-                .iter()
-                .for_each(|x| w.f64s(x.as_slice()));
-            w.bool(m.valid);
+        w.u64(self.ticks);
+        state_to(w, &self.vc.state());
+        w.bool(self.out.is_some());
+        if let Some(out) = &self.out {
+            output_to(w, out);
         }
     }
 
     fn load_state(&mut self, r: &mut StateReader<'_>) -> Result<(), ModelError> {
         self.t_start = r.f64()?;
-        let n = r.u64()?;
-        self.history.clear();
-        for _ in 0..n {
-            let mut s = [0.0; 5];
-            r.f64s_into(&mut s)?;
-            let mut x = [Vector3::zeros(); 4];
-            for xi in &mut x {
-                r.f64s_into(xi.as_mut_slice())?;
-            }
-            let measurement = Measurement {
-                u: s[2],
-                v: s[3],
-                d: s[4],
-                valid: r.bool()?,
-            };
-            let frame = Some(Frame {
-                index: 0,
-                t_capture: s[1],
-                measurement,
-            });
-            let [theta, p_ref, v_ref, v_star] = x;
-            let input = VcInput {
-                t: s[0],
-                frame,
-                theta,
-                p_ref,
-                v_ref,
-                v_star,
-            };
-            self.vc.step(&self.delta, &input).map_err(vc_error)?;
-            self.history.push(input);
-        }
+        self.ticks = r.u64()?;
+        let state = state_from(r)?;
+        self.vc.restore(&state).map_err(vc_error)?;
+        self.out = if r.bool()? {
+            Some(output_from(r)?)
+        } else {
+            None
+        };
         Ok(())
     }
+}
+
+fn vec_to(w: &mut StateWriter, x: &Vector3<f64>) {
+    x.iter().for_each(|&x| w.f64(x));
+}
+
+fn vec_from(r: &mut StateReader<'_>) -> Result<Vector3<f64>, ModelError> {
+    Ok(Vector3::new(r.f64()?, r.f64()?, r.f64()?))
+}
+
+/// A present flag, then the value if present.
+fn opt_to<T>(w: &mut StateWriter, x: &Option<T>, put: impl Fn(&mut StateWriter, &T)) {
+    w.bool(x.is_some());
+    if let Some(x) = x {
+        put(w, x);
+    }
+}
+
+fn opt_from<T>(
+    r: &mut StateReader<'_>,
+    get: impl Fn(&mut StateReader<'_>) -> Result<T, ModelError>,
+) -> Result<Option<T>, ModelError> {
+    if r.bool()? {
+        get(r).map(Some)
+    } else {
+        Ok(None)
+    }
+}
+
+fn timed_to(w: &mut StateWriter, (t, x): &(f64, Vector3<f64>)) {
+    w.f64(*t);
+    vec_to(w, x);
+}
+
+fn timed_from(r: &mut StateReader<'_>) -> Result<(f64, Vector3<f64>), ModelError> {
+    Ok((r.f64()?, vec_from(r)?))
+}
+
+/// `VcState` (physics.md §6.2–§6.4): 3 + 4 + 6 + 4 × poses f64, three flags, the pose count.
+fn state_to(w: &mut StateWriter, s: &VcState) {
+    vec_to(w, &s.p_star);
+    opt_to(w, &s.last_frame, timed_to);
+    opt_to(w, &s.estimate, |w, (p, v)| {
+        vec_to(w, p);
+        vec_to(w, v);
+    });
+    w.u64(s.poses.len() as u64);
+    s.poses.iter().for_each(|p| timed_to(w, p));
+    w.bool(s.started);
+}
+
+fn state_from(r: &mut StateReader<'_>) -> Result<VcState, ModelError> {
+    let p_star = vec_from(r)?;
+    let last_frame = opt_from(r, timed_from)?;
+    let estimate = opt_from(r, |r| Ok((vec_from(r)?, vec_from(r)?)))?;
+    let n = r.u64()?;
+    if n > POSE_BUFFER_LEN as u64 {
+        return Err(ModelError::new(format!(
+            "serialized FMU state: {n} poses, at most {POSE_BUFFER_LEN}"
+        )));
+    }
+    let poses = (0..n).map(|_| timed_from(r)).collect::<Result<_, _>>()?;
+    Ok(VcState {
+        p_star,
+        last_frame,
+        estimate,
+        poses,
+        started: r.bool()?,
+    })
+}
+
+/// The last outputs, every field (the kit may read them without a new tick).
+fn output_to(w: &mut StateWriter, o: &VcOutput) {
+    [o.p_f, o.u, o.p_star, o.camera_position]
+        .iter()
+        .for_each(|x| vec_to(w, x));
+    w.u64(u64::from(o.n));
+    w.i32(o.status.code());
+    opt_to(w, &o.e_hat, vec_to);
+    opt_to(w, &o.ball, timed_to);
+    opt_to(w, &o.ball_velocity, vec_to);
+}
+
+fn output_from(r: &mut StateReader<'_>) -> Result<VcOutput, ModelError> {
+    let [p_f, u, p_star, camera_position] =
+        [vec_from(r)?, vec_from(r)?, vec_from(r)?, vec_from(r)?];
+    let n = r.u64()?;
+    let n = u32::try_from(n)
+        .map_err(|_| ModelError::new(format!("serialized FMU state: bad n = {n}")))?;
+    let code = r.i32()?;
+    let status = VcStatus::from_code(code)
+        .ok_or_else(|| ModelError::new(format!("serialized FMU state: bad status {code}")))?;
+    Ok(VcOutput {
+        p_f,
+        u,
+        n,
+        status,
+        e_hat: opt_from(r, vec_from)?,
+        ball: opt_from(r, timed_from)?,
+        ball_velocity: opt_from(r, vec_from)?,
+        p_star,
+        camera_position,
+    })
 }
 
 #[cfg(test)]
