@@ -580,7 +580,17 @@ impl Drop for IsolatedUnit {
 /// [`load::load`] with every component in its own process: the system is resolved here
 /// without loading any binary, then one host per component instantiates it.
 pub fn load(path: &Path, overrides: &[ParamOverride]) -> Result<Loaded, String> {
-    let v = load::validate(path, overrides).map_err(|e| e.to_string())?;
+    // An .ssp's FMU files live in its extraction folder: keep it until every child has
+    // opened its FMU (spawn waits for the instance), then let it go.
+    let archive = match path.extension() {
+        Some(e) if e.eq_ignore_ascii_case("ssp") => {
+            Some(crate::ssp::read_ssp(path, &Limits::default()).map_err(|e| e.to_string())?)
+        }
+        _ => None,
+    };
+    let target = archive.as_ref().map_or(path, |a| a.ssd.file.as_path());
+    let mut v = load::validate(target, overrides).map_err(|e| e.to_string())?;
+    v.file = path.to_path_buf();
     let exe: PathBuf =
         std::env::current_exe().map_err(|e| format!("--isolate: cannot find mrsim itself: {e}"))?;
     let tmp = Arc::new(
@@ -603,6 +613,7 @@ pub fn load(path: &Path, overrides: &[ParamOverride]) -> Result<Loaded, String> 
             .retain(|(_, value)| !matches!(value, Value::String(_)));
         units.push(Box::new(unit));
     }
+    drop(archive);
     Ok(Loaded {
         units,
         system,

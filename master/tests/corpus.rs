@@ -1053,3 +1053,50 @@ fn mutated_ssds_do_not_panic() {
         let _ = mrsim::ssp::read_ssd(&path);
     });
 }
+
+/// `--isolate` on an .ssp: the children open FMUs that live in the archive's extraction
+/// folder, which must outlive their start; results equal the in-process run, byte for byte.
+#[test]
+fn isolate_runs_an_ssp_like_in_process() {
+    let ssp = match built_fmu("first_order") {
+        Ok(p) => p.with_file_name("observers.ssp"),
+        Err(Need::Fail(why) | Need::Skip(why)) => panic!("{why}"),
+    };
+    assert!(
+        ssp.is_file(),
+        "{} missing: run `cargo xtask fmus` first",
+        ssp.display()
+    );
+    let root = tempfile::tempdir().expect("root");
+    let mut csvs = Vec::new();
+    for (n, extra) in [None, Some("--isolate")].into_iter().enumerate() {
+        let (dir, tmp) = (
+            root.path().join(format!("d{n}")),
+            root.path().join(format!("t{n}")),
+        );
+        std::fs::create_dir_all(&dir).expect("dir");
+        std::fs::create_dir_all(&tmp).expect("tmp");
+        let mut args: Vec<String> = [
+            "run",
+            ssp.to_str().expect("utf-8 path"),
+            "--stop",
+            "0.05",
+            "--signals",
+            "riemannian.e_R,body.omega[*]",
+            "--out",
+            "out.csv",
+        ]
+        .map(String::from)
+        .to_vec();
+        args.extend(extra.map(String::from));
+        let o = run_mrsim(&args, &dir, &tmp).expect("runs");
+        assert_eq!(o.code, Some(0), "{args:?}: {}", o.stderr);
+        assert_eq!(
+            std::fs::read_dir(&tmp).expect("tmp").count(),
+            0,
+            "leftover in TMPDIR"
+        );
+        csvs.push(std::fs::read(dir.join("out.csv")).expect("csv"));
+    }
+    assert_eq!(csvs[0], csvs[1]);
+}
