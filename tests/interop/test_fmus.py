@@ -62,3 +62,21 @@ def test_first_order_matches_closed_form(fmu_dir):
     exact = 2.0 + (1.0 - 2.0) * np.exp(-t / 0.5)
     assert len(t) == 101 and t[-1] == pytest.approx(1.0)
     np.testing.assert_allclose(result["y"], exact, rtol=0, atol=1e-9)
+
+
+def test_summing_lag_matches_closed_form(fmu_dir):
+    fmu = fmu_dir / "summing_lag.fmu"
+    assert fmu.is_file(), f"{fmu} missing"
+    # y' = (S - y)/T_c with ten constant inputs u[k] = k/10 (S = 5.5), T_c = 0.25, y(0) = -1:
+    # y(t) = S + (y0 - S) exp(-t/T_c).
+    names = [f"u[{k}]" for k in range(1, 11)]
+    values = [k / 10 for k in range(1, 11)]
+    u = np.array([(0.0, *values), (1.0, *values)],
+                 dtype=[("time", np.float64)] + [(n, np.float64) for n in names])
+    result = fmpy.simulate_fmu(str(fmu), stop_time=1.0, output_interval=0.01,
+                               start_values={"T_c": 0.25, "y0": -1.0}, input=u, output=["y"])
+    t = result["time"]
+    s = sum(values)
+    exact = s + (-1.0 - s) * np.exp(-t / 0.25)
+    assert len(t) == 101 and t[-1] == pytest.approx(1.0)
+    np.testing.assert_allclose(result["y"], exact, rtol=0, atol=1e-9)

@@ -1,5 +1,6 @@
-//! `cargo xtask bench [--quick]`: release builds, generated first_order systems, mrsim against
-//! FMPy and libcosim, robotenis against the monolithic loop, and load/step scaling. Prints a
+//! `cargo xtask bench [--quick]`: release builds, generated first_order and summing_lag systems,
+//! mrsim against FMPy and libcosim, robotenis against the monolithic loop, and load/step scaling
+//! (a first_order chain and a summing_lag DAG with up to ten inputs per component). Prints a
 //! markdown table and writes target/bench/results.json (and results.md).
 //!
 //! Every timing is the median of several runs made in this one invocation, side by side, so
@@ -17,7 +18,8 @@ use anyhow::{Context, Result, bail};
 use crate::util::{exec, probe, shown};
 use crate::{Ctx, fmus, setup};
 
-/// first_order's step, s, and the same as an exact fraction for mrsim.
+/// The generated systems' step (first_order's and summing_lag's), s, and the same as an exact
+/// fraction for mrsim.
 const STEP_S: f64 = 0.0005;
 const STEP: &str = "1/2000";
 
@@ -37,7 +39,9 @@ pub const RECORDINGS: [&str; 2] = ["none", "csv 1 signal"];
 /// Sizes of part (d).
 pub const SIZES: [usize; 3] = [10, 100, 1000];
 /// Topologies of part (d).
-pub const TOPOLOGIES: [&str; 2] = ["chain", "random tree"];
+pub const TOPOLOGIES: [&str; 2] = ["chain", "random DAG"];
+/// Inputs per component of the random DAG: summing_lag's u[1]..u[10].
+pub const DAG_INPUTS: usize = 10;
 
 /// Targets (issue 10).
 const TARGET_US_PER_STEP_CHAIN2: f64 = 0.1;
@@ -189,7 +193,11 @@ pub fn run(ctx: &Ctx, quick: bool) -> Result<()> {
     let peers = part_a(ctx, &tools, &fmu, stop_s, reps)?;
     let robotenis = part_bc(ctx, &tools, if quick { 1.0 } else { 10.0 }, reps, &packaged)?;
     let scale_stop_s = 1.0;
-    let scaling = part_d(ctx, &tools, &fmu, scale_stop_s, reps)?;
+    let lag = ctx.fmu_dir().join("summing_lag.fmu");
+    if !lag.is_file() {
+        bail!("{} is missing after `cargo xtask fmus`", ctx.show(&lag));
+    }
+    let scaling = part_d(ctx, &tools, &fmu, &lag, scale_stop_s, reps)?;
     let results = Results {
         machine: machine(),
         date: probe(Command::new("date").args(["-u", "+%Y-%m-%d %H:%M UTC"]))
@@ -249,9 +257,24 @@ fn machine() -> String {
 
 // ---------------------------------------------------------------- systems
 
+/// A connection `(from, to, k)`: c{from}.y -> the k-th input connector of c{to}.
+pub type Edge = (usize, usize, usize);
+
 /// An .ssd of `n` first_order instances c0..c{n-1} at 0.5 ms with `edges` (from, to) as
 /// y -> u, carrying both mrsim's exact rate and libcosim's base step.
 pub fn ssd(name: &str, n: usize, edges: &[(usize, usize)], source: &str) -> String {
+    let edges: Vec<Edge> = edges.iter().map(|&(a, b)| (a, b, 0)).collect();
+    system(name, n, &["u".to_string()], &edges, source)
+}
+
+/// summing_lag's input connectors: u[1]..u[10].
+pub fn dag_inputs() -> Vec<String> {
+    (1..=DAG_INPUTS).map(|k| format!("u[{k}]")).collect()
+}
+
+/// An .ssd of `n` instances of `source` (input connectors `inputs`, output `y`) at 0.5 ms
+/// with `edges`, carrying both mrsim's exact rate and libcosim's base step.
+pub fn system(name: &str, n: usize, inputs: &[String], edges: &[Edge], source: &str) -> String {
     let mut s = format!(
         r#"<?xml version="1.0" encoding="UTF-8"?>
 <ssd:SystemStructureDescription xmlns:ssd="http://ssp-standard.org/SSP1/SystemStructureDescription" xmlns:ssc="http://ssp-standard.org/SSP1/SystemStructureCommon" xmlns:dc="urn:delta-cosim:ssp:rate" xmlns:osp="http://opensimulationplatform.com/SSP/OSPAnnotations" version="1.0" name="{name}">
@@ -259,13 +282,20 @@ pub fn ssd(name: &str, n: usize, edges: &[(usize, usize)], source: &str) -> Stri
     <ssd:Elements>
 "#
     );
+    let connectors: String = inputs
+        .iter()
+        .map(|u| {
+            format!(
+                "          <ssd:Connector name=\"{u}\" kind=\"input\"><ssc:Real/></ssd:Connector>\n"
+            )
+        })
+        .collect();
     for i in 0..n {
         let _ = write!(
             s,
             r#"      <ssd:Component name="c{i}" source="{source}">
         <ssd:Connectors>
-          <ssd:Connector name="u" kind="input"><ssc:Real/></ssd:Connector>
-          <ssd:Connector name="y" kind="output"><ssc:Real/></ssd:Connector>
+{connectors}          <ssd:Connector name="y" kind="output"><ssc:Real/></ssd:Connector>
         </ssd:Connectors>
         <ssd:Annotations>
           <ssc:Annotation type="org.delta-cosim.rate"><dc:Rate period="{STEP}"/></ssc:Annotation>
@@ -275,10 +305,11 @@ pub fn ssd(name: &str, n: usize, edges: &[(usize, usize)], source: &str) -> Stri
         );
     }
     s.push_str("    </ssd:Elements>\n    <ssd:Connections>\n");
-    for (a, b) in edges {
+    for &(a, b, k) in edges {
+        let u = &inputs[k];
         let _ = writeln!(
             s,
-            r#"      <ssd:Connection startElement="c{a}" startConnector="y" endElement="c{b}" endConnector="u"/>"#
+            r#"      <ssd:Connection startElement="c{a}" startConnector="y" endElement="c{b}" endConnector="{u}"/>"#
         );
     }
     let _ = write!(
@@ -300,20 +331,36 @@ pub fn chain_edges(n: usize) -> Vec<(usize, usize)> {
     (1..n).map(|i| (i - 1, i)).collect()
 }
 
-/// The densest DAG first_order allows: its one input takes one source, so n - 1 connections
-/// (a random tree, each c_i fed by a uniformly chosen earlier c_j; fixed seed).
-pub fn random_tree_edges(n: usize) -> Vec<(usize, usize)> {
+/// A random DAG of summing_lag instances: each c_i (i >= 1) gets min(10, i) inputs, fed by
+/// distinct earlier components chosen uniformly (fixed seed, so deterministic); u[1]..u[k] take
+/// them in increasing order. 1000 components have 55 + 989 * 10 = 9945 connections.
+pub fn random_dag_edges(n: usize) -> Vec<Edge> {
     let mut state: u64 = 0x9E37_79B9_7F4A_7C15;
-    (1..n)
-        .map(|i| {
-            // xorshift64*
-            state ^= state >> 12;
-            state ^= state << 25;
-            state ^= state >> 27;
-            let r = state.wrapping_mul(0x2545_F491_4F6C_DD1D);
-            ((r >> 11) as usize % i, i)
-        })
-        .collect()
+    let mut next = move || {
+        // xorshift64*
+        state ^= state >> 12;
+        state ^= state << 25;
+        state ^= state >> 27;
+        state.wrapping_mul(0x2545_F491_4F6C_DD1D) >> 11
+    };
+    let mut edges = Vec::new();
+    let mut from = Vec::with_capacity(DAG_INPUTS);
+    for i in 1..n {
+        from.clear();
+        if i <= DAG_INPUTS {
+            from.extend(0..i);
+        } else {
+            while from.len() < DAG_INPUTS {
+                let j = next() as usize % i;
+                if !from.contains(&j) {
+                    from.push(j);
+                }
+            }
+            from.sort_unstable();
+        }
+        edges.extend(from.iter().enumerate().map(|(k, &j)| (j, i, k)));
+    }
+    edges
 }
 
 /// An .ssp: SystemStructure.ssd and resources/first_order.fmu (stored: the FMU is deflated).
@@ -641,24 +688,40 @@ fn part_bc(
     Ok(robotenis)
 }
 
-fn part_d(ctx: &Ctx, tools: &Tools, fmu: &Path, stop_s: f64, reps: usize) -> Result<Vec<ScaleRow>> {
-    let source = fmu.display().to_string();
+/// Part (d): a first_order chain (`fmu`) and a summing_lag random DAG (`lag`).
+fn part_d(
+    ctx: &Ctx,
+    tools: &Tools,
+    fmu: &Path,
+    lag: &Path,
+    stop_s: f64,
+    reps: usize,
+) -> Result<Vec<ScaleRow>> {
     let mut rows = Vec::new();
     for topology in TOPOLOGIES {
         for n in SIZES {
-            let edges = if topology == "chain" {
-                chain_edges(n)
-            } else {
-                random_tree_edges(n)
-            };
             let name = format!("{}{n}", topology.replace(' ', "_"));
+            let (text, connections) = if topology == "chain" {
+                let edges = chain_edges(n);
+                (
+                    ssd(&name, n, &edges, &fmu.display().to_string()),
+                    edges.len(),
+                )
+            } else {
+                let edges = random_dag_edges(n);
+                let source = lag.display().to_string();
+                (
+                    system(&name, n, &dag_inputs(), &edges, &source),
+                    edges.len(),
+                )
+            };
             let path = tools.dir.join(format!("{name}.ssd"));
-            write_ssd(ctx, &path, &ssd(&name, n, &edges, &source))?;
+            write_ssd(ctx, &path, &text)?;
             let (load, run, hwm) = inprocess(tools, &path, stop_s, reps, None)?;
             rows.push(ScaleRow {
                 topology,
                 components: n,
-                connections: edges.len(),
+                connections,
                 steps: (stop_s / STEP_S).round() as u64,
                 load,
                 run,
@@ -765,8 +828,8 @@ pub fn table(r: &Results) -> String {
 
     let _ = writeln!(
         s,
-        "\n(d) scaling, {} s simulated, no recording (first_order has one input, so the densest DAG \
-         is a tree: n - 1 connections)\n\n\
+        "\n(d) scaling, {} s simulated, no recording (chain: first_order; random DAG: summing_lag, \
+         each c_i fed by min(10, i) distinct earlier components)\n\n\
          | topology | components | connections | load [ms] | us/step | us/step/component | peak RSS [MB] |\n\
          |---|---:|---:|---:|---:|---:|---:|",
         r.scale_stop_s
@@ -977,6 +1040,15 @@ mod tests {
         }
     }
 
+    /// The connections part (d) generates.
+    fn connections(topology: &str, n: usize) -> usize {
+        if topology == "chain" {
+            chain_edges(n).len()
+        } else {
+            random_dag_edges(n).len()
+        }
+    }
+
     /// Fake results with the quick run's shape.
     fn fake() -> Results {
         let mut peers = Vec::new();
@@ -1003,7 +1075,7 @@ mod tests {
                 scaling.push(ScaleRow {
                     topology,
                     components,
-                    connections: components - 1,
+                    connections: connections(topology, components),
                     steps: 2000,
                     load: ok(1e-4 * components as f64),
                     run: ok(1e-4 * components as f64),
@@ -1059,7 +1131,7 @@ mod tests {
         for t in TOPOLOGIES {
             for n in SIZES {
                 assert!(
-                    md.contains(&format!("| {t} | {n} | {} |", n - 1)),
+                    md.contains(&format!("| {t} | {n} | {} |", connections(t, n))),
                     "{t} {n}\n{md}"
                 );
             }
@@ -1131,15 +1203,48 @@ mod tests {
     }
 
     #[test]
-    fn systems_are_chains_and_trees() {
+    fn systems_are_chains_and_dags() {
         assert_eq!(chain_edges(3), [(0, 1), (1, 2)]);
-        let tree = random_tree_edges(1000);
-        assert_eq!(tree.len(), 999);
-        assert!(tree.iter().all(|&(a, b)| a < b));
         let text = ssd("s", 3, &chain_edges(3), "x.fmu");
         assert_eq!(text.matches("<ssd:Component ").count(), 3);
         assert_eq!(text.matches("<ssd:Connection ").count(), 2);
+        assert_eq!(
+            text.matches("<ssd:Connector name=\"u\" kind=\"input\">")
+                .count(),
+            3
+        );
+        assert!(text.contains(r#"endElement="c2" endConnector="u"/>"#));
         assert!(text.contains("baseStepSize=\"0.0005\""));
         assert!(text.contains("period=\"1/2000\""));
+
+        let dag = random_dag_edges(1000);
+        assert_eq!(dag.len(), 9945);
+        assert_eq!(random_dag_edges(1000), dag, "seeded: the same every run");
+        assert_eq!(random_dag_edges(100).len(), 55 + 89 * 10);
+        assert_eq!(random_dag_edges(10).len(), 45);
+        for i in 1..1000 {
+            let into: Vec<_> = dag.iter().filter(|e| e.1 == i).collect();
+            assert_eq!(into.len(), i.min(DAG_INPUTS), "inputs of c{i}");
+            for (k, e) in into.iter().enumerate() {
+                assert_eq!(e.2, k, "c{i}: u[1]..u[k] in order");
+                assert!(e.0 < i, "c{i} fed by the later c{}", e.0);
+            }
+            // Distinct sources, in increasing order.
+            assert!(into.windows(2).all(|w| w[0].0 < w[1].0), "c{i}: {into:?}");
+        }
+        // Random, not just the ten predecessors.
+        assert!(dag.iter().any(|&(a, b, _)| b > 100 && a < b - 50));
+        let text = system(
+            "d",
+            12,
+            &dag_inputs(),
+            &random_dag_edges(12),
+            "summing_lag.fmu",
+        );
+        assert_eq!(text.matches("<ssd:Component ").count(), 12);
+        assert_eq!(text.matches("<ssd:Connection ").count(), 55 + 10);
+        assert_eq!(text.matches("kind=\"input\"").count(), 12 * 10);
+        assert!(text.contains(r#"<ssd:Connector name="u[10]" kind="input">"#));
+        assert!(text.contains(r#"endElement="c11" endConnector="u[10]"/>"#));
     }
 }

@@ -1,8 +1,9 @@
 //! `cargo xtask fmus`: build every FMU crate and zip it into target/fmus/<name>.fmu.
 //!
-//! An FMU crate is a workspace member under fmus/ (except fmus/kit) with a cdylib target whose
-//! name is the modelIdentifier. Its .so exports `fmu_kit_model_description` and
-//! `fmu_kit_documentation_html`, so the XML always comes from the code that was just built.
+//! An FMU crate is a workspace member under fmus/ whose lib crate-type includes cdylib (the kit
+//! and fmus/support are plain rlibs, not FMUs); the cdylib's name is the modelIdentifier. Its .so
+//! exports `fmu_kit_model_description` and `fmu_kit_documentation_html`, so the XML always comes
+//! from the code that was just built.
 
 use std::ffi::{CStr, c_char};
 use std::fs;
@@ -82,19 +83,16 @@ pub fn package_all(ctx: &Ctx) -> Result<Vec<PathBuf>> {
     Ok(written)
 }
 
-/// The workspace members under fmus/ except the kit, sorted by name.
+/// The workspace members under fmus/ with a cdylib lib target, sorted by name.
 pub fn fmu_crates(ctx: &Ctx) -> Result<Vec<FmuCrate>> {
     let fmus = ctx.root.join("fmus");
     let mut crates = Vec::new();
     for p in &ctx.meta.packages {
-        if !p.dir.starts_with(&fmus) || p.dir == fmus.join("kit") {
+        if !p.dir.starts_with(&fmus) {
             continue;
         }
-        let Some(lib) = p.target("cdylib") else {
-            bail!(
-                "{} is under fmus/ but has no cdylib target (crate-type = [\"cdylib\", \"rlib\"])",
-                ctx.show(&p.dir)
-            );
+        let Some(lib) = p.target_of_crate_type("cdylib") else {
+            continue;
         };
         crates.push(FmuCrate {
             package: p.name.clone(),
@@ -102,7 +100,7 @@ pub fn fmu_crates(ctx: &Ctx) -> Result<Vec<FmuCrate>> {
         });
     }
     if crates.is_empty() {
-        bail!("no FMU crates: no workspace member under fmus/ besides fmus/kit");
+        bail!("no FMU crates: no workspace member under fmus/ has crate-type cdylib");
     }
     crates.sort_by(|a, b| a.id.cmp(&b.id));
     Ok(crates)

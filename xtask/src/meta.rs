@@ -23,6 +23,8 @@ pub struct Package {
 pub struct Target {
     pub name: String,
     pub kinds: Vec<String>,
+    /// `crate-type` of a lib target ("cdylib", "rlib", "lib", ...).
+    pub crate_types: Vec<String>,
 }
 
 impl Package {
@@ -31,6 +33,13 @@ impl Package {
         self.targets
             .iter()
             .find(|t| t.kinds.iter().any(|k| k == kind))
+    }
+
+    /// The first target whose crate types include `crate_type` ("cdylib", "rlib", ...).
+    pub fn target_of_crate_type(&self, crate_type: &str) -> Option<&Target> {
+        self.targets
+            .iter()
+            .find(|t| t.crate_types.iter().any(|c| c == crate_type))
     }
 }
 
@@ -66,14 +75,17 @@ impl Metadata {
             let dir = manifest.parent().map(Path::to_path_buf).unwrap_or_default();
             let mut targets = Vec::new();
             for t in p.get("targets")?.arr()? {
-                let kinds = t
-                    .get("kind")?
-                    .arr()?
-                    .iter()
-                    .map(|k| k.str().map(String::from));
+                let strings = |key| -> Result<Vec<String>> {
+                    t.get(key)?
+                        .arr()?
+                        .iter()
+                        .map(|k| k.str().map(String::from))
+                        .collect()
+                };
                 targets.push(Target {
                     name: t.get("name")?.str()?.to_string(),
-                    kinds: kinds.collect::<Result<_>>()?,
+                    kinds: strings("kind")?,
+                    crate_types: strings("crate_types")?,
                 });
             }
             packages.push(Package {
@@ -305,11 +317,16 @@ mod tests {
     #[test]
     fn reads_cargo_metadata_shape() {
         let text = r#"{"packages":[{"name":"first_order","manifest_path":"/w/fmus/first_order/Cargo.toml",
-            "targets":[{"kind":["cdylib","rlib"],"name":"first_order"}]}],"target_directory":"/w/target"}"#;
+            "targets":[{"kind":["cdylib","rlib"],"crate_types":["cdylib","rlib"],"name":"first_order"}]},
+            {"name":"fmu-kit","manifest_path":"/w/fmus/kit/Cargo.toml",
+            "targets":[{"kind":["lib"],"crate_types":["lib"],"name":"fmu_kit"}]}],"target_directory":"/w/target"}"#;
         let m = Metadata::parse(text).unwrap();
         assert_eq!(m.target_dir, PathBuf::from("/w/target"));
         assert_eq!(m.packages[0].dir, PathBuf::from("/w/fmus/first_order"));
         assert_eq!(m.packages[0].target("cdylib").unwrap().name, "first_order");
         assert!(m.packages[0].target("bin").is_none());
+        let cdylib = |i: usize| m.packages[i].target_of_crate_type("cdylib");
+        assert_eq!(cdylib(0).unwrap().name, "first_order");
+        assert!(cdylib(1).is_none());
     }
 }

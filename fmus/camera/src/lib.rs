@@ -24,19 +24,14 @@ use fmu_kit::{
     Model, ModelError, ModelInfo, StateReader, StateWriter, Values, Variability, Variable,
     export_fmi2,
 };
+use fmu_support::camera;
 use models::camera::{
-    Camera, CameraError, CameraParams, Frame, Measurement, NoiseParams, NoiseRng, NoiseRngState,
+    Camera, CameraParams, Frame, Measurement, NoiseParams, NoiseRng, NoiseRngState,
 };
 use nalgebra::Vector3;
 use std::collections::VecDeque;
 
-const F: u32 = 0;
-const C_X: u32 = 1;
-const C_Y: u32 = 2;
-const WIDTH: u32 = 3;
-const HEIGHT: u32 = 4;
-const BALL_RADIUS: u32 = 5;
-const OFFSET: [u32; 3] = [6, 7, 8];
+// Value references 0..=8 are the intrinsics f … offset[3] (`fmu_support::camera`).
 const LATENCY: u32 = 9;
 const NOISE: u32 = 10;
 const SIGMA_UV: u32 = 11;
@@ -61,24 +56,6 @@ pub struct CameraFmu {
     queue: VecDeque<Frame>,
     released: Option<Frame>,
     captured: u64,
-}
-
-fn param_error(e: CameraError) -> ModelError {
-    const NAMES: [(&str, &str); 4] = [
-        ("focal", "f"),
-        ("cx", "c_x"),
-        ("cy", "c_y"),
-        ("p_ec", "offset"),
-    ];
-    match e {
-        CameraError::BadParameter { name, value, why } => {
-            let var = NAMES.iter().find(|(f, _)| *f == name).map_or(name, |n| n.1);
-            ModelError::new(format!(
-                "parameter {var} = {value} is invalid: it must be {why}"
-            ))
-        }
-        other => ModelError::new(other.to_string()),
-    }
 }
 
 fn frame_to(w: &mut StateWriter, f: &Frame) {
@@ -114,16 +91,7 @@ impl Model for CameraFmu {
     .stop_time(1.0);
 
     #[rustfmt::skip]
-    const VARIABLES: &'static [Variable] = &[
-        Variable::real("f", F).parameter().start(800.0).unit("px").desc("Focal length (> 0)"),
-        Variable::real("c_x", C_X).parameter().start(320.0).unit("px").desc("Principal point, column"),
-        Variable::real("c_y", C_Y).parameter().start(240.0).unit("px").desc("Principal point, row"),
-        Variable::real("width", WIDTH).parameter().start(640.0).unit("px").desc("Image width (> 0)"),
-        Variable::real("height", HEIGHT).parameter().start(480.0).unit("px").desc("Image height (> 0)"),
-        Variable::real("ball_radius", BALL_RADIUS).parameter().start(0.020).unit("m").desc("Ball radius rho_b (> 0)"),
-        Variable::real("offset[1]", OFFSET[0]).parameter().start(0.0).unit("m").desc("Lens centre from P, ^E p_C x"),
-        Variable::real("offset[2]", OFFSET[1]).parameter().start(0.0).unit("m").desc("Lens centre from P, ^E p_C y"),
-        Variable::real("offset[3]", OFFSET[2]).parameter().start(-0.05).unit("m").desc("Lens centre from P, ^E p_C z"),
+    const VARIABLES: &'static [Variable] = fmu_support::variables![&camera::variables(0), &[
         Variable::integer("latency", LATENCY).parameter().start_int(2).desc("Latency r in frames (>= 1): frame k is released at t_{k+r}"),
         Variable::boolean("noise", NOISE).parameter().start_bool(false).desc("Gaussian pixel noise on"),
         Variable::real("sigma_uv", SIGMA_UV).parameter().start(0.1).unit("px").desc("Noise standard deviation of u and v (>= 0)"),
@@ -142,29 +110,16 @@ impl Model for CameraFmu {
         Variable::boolean("valid", VALID).output().no_feedthrough().desc("Ball in front of the lens and inside the image"),
         Variable::real("t_capture", T_CAPTURE).output().no_feedthrough().variability(Variability::Discrete).unit("s").desc("Capture time of the released frame"),
         Variable::integer("frame", FRAME).output().no_feedthrough().desc("Index of the released frame (-1 before the first)"),
-    ];
+    ]];
 
     fn new(v: &Values) -> Result<Self, ModelError> {
-        let period = v.real(PERIOD);
-        if !(period.is_finite() && period > 0.0) {
-            return Err(ModelError::new(format!(
-                "parameter period = {period} is invalid: it must be finite and > 0 s"
-            )));
-        }
+        let period = fmu_support::period(v, PERIOD)?;
         let r = v.integer(LATENCY);
-        let latency = usize::try_from(r).ok().filter(|&r| r >= 1).ok_or_else(|| {
-            ModelError::new(format!(
-                "parameter latency = {r} is invalid: it must be >= 1 frame"
-            ))
-        })?;
+        let latency = usize::try_from(r)
+            .ok()
+            .filter(|&r| r >= 1)
+            .ok_or_else(|| fmu_support::invalid("latency", r, ">= 1 frame"))?;
         let params = CameraParams {
-            p_ec: Vector3::from(v.reals(OFFSET)),
-            focal: v.real(F),
-            cx: v.real(C_X),
-            cy: v.real(C_Y),
-            width: v.real(WIDTH),
-            height: v.real(HEIGHT),
-            ball_radius: v.real(BALL_RADIUS),
             latency,
             noise: NoiseParams {
                 enabled: v.boolean(NOISE),
@@ -172,9 +127,9 @@ impl Model for CameraFmu {
                 sigma_d: v.real(SIGMA_D),
                 seed: v.integer(SEED) as u64,
             },
-            ..CameraParams::default()
+            ..camera::params(v, 0)
         };
-        let camera = Camera::new(params).map_err(param_error)?;
+        let camera = Camera::new(params).map_err(camera::error)?;
         let queue = VecDeque::with_capacity(latency);
         Ok(CameraFmu {
             camera,

@@ -20,12 +20,13 @@ use fmu_kit::{
     Model, ModelError, ModelInfo, StateReader, StateWriter, Values, Variability, Variable,
     export_fmi2,
 };
-use models::delta::{Delta, DeltaError, DeltaParams};
+use fmu_support::robot;
+use models::delta::Delta;
 use models::joint_control::{JointCommand, JointController, JointGains};
 use models::planner::Segment;
 use nalgebra::Vector3;
 
-// Value references 0..=10 are the robot parameters H, h, a, b, m_p, m_a, m_b, I_m, b_v, g, r_b.
+// Value references 0..=10 are the robot parameters H … r_b (`fmu_support::robot`).
 const K_P: u32 = 11;
 const K_D: u32 = 12;
 const TAU_MAX: u32 = 13;
@@ -83,50 +84,6 @@ const fn out(
         .depends_on(deps)
 }
 
-fn robot(v: &Values) -> Result<Delta, ModelError> {
-    let [base, platform, a, b, m_p, m_a, m_b, i_m, b_v, g, r_b] =
-        v.reals([0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10]);
-    let params = DeltaParams {
-        base_radius: base,
-        platform_radius: platform,
-        arm_length: a,
-        forearm_length: b,
-        platform_mass: m_p,
-        half_arm_mass: m_a,
-        half_forearm_mass: m_b,
-        motor_inertia: i_m,
-        viscous_friction: b_v,
-        gravity: g,
-        forearm_split: r_b,
-        ..DeltaParams::default()
-    };
-    #[rustfmt::skip]
-    const NAMES: [(&str, &str); 11] = [
-        ("base_radius", "H"), ("platform_radius", "h"), ("arm_length", "a"),
-        ("forearm_length", "b"), ("platform_mass", "m_p"), ("half_arm_mass", "m_a"),
-        ("half_forearm_mass", "m_b"), ("motor_inertia", "I_m"), ("viscous_friction", "b_v"),
-        ("gravity", "g"), ("forearm_split", "r_b"),
-    ];
-    Delta::new(params).map_err(|e| match e {
-        DeltaError::InvalidParameter {
-            name,
-            value,
-            requirement,
-        } => {
-            let var = NAMES
-                .iter()
-                .find(|(field, _)| *field == name)
-                .map_or(name, |n| n.1);
-            ModelError::new(format!(
-                "parameter {var} = {value} is invalid: it must be {requirement}"
-            ))
-        }
-        other => ModelError::new(format!(
-            "the robot parameters give no usable robot: {other}"
-        )),
-    })
-}
-
 impl Model for JointControl {
     const INFO: ModelInfo = ModelInfo::periodic(
         "joint_controller",
@@ -137,18 +94,7 @@ impl Model for JointControl {
     .stop_time(1.0);
 
     #[rustfmt::skip]
-    const VARIABLES: &'static [Variable] = &[
-        param("H", 0, 0.200, "m").desc("Base radius, O to motor axis (physics.md §2.1)"),
-        param("h", 1, 0.050, "m").desc("Platform radius, P to forearm joint C_i"),
-        param("a", 2, 0.300, "m").desc("Arm (input link) length"),
-        param("b", 3, 0.800, "m").desc("Forearm (parallelogram) length"),
-        param("m_p", 4, 1.00, "kg").desc("Platform + camera + paddle mass"),
-        param("m_a", 5, 0.40, "kg").desc("Half of the arm mass (at A_i and B_i)"),
-        param("m_b", 6, 0.15, "kg").desc("Half of the forearm-pair mass (at B_i and C_i)"),
-        param("I_m", 7, 0.010, "kg.m2").desc("Motor + gearbox + shaft inertia at the joint"),
-        param("b_v", 8, 0.0, "N.m.s/rad").desc("Joint viscous friction"),
-        param("g", 9, 9.81, "m/s2").desc("Gravity, along -e_z"),
-        param("r_b", 10, 0.5, "1").desc("Forearm mass fraction at the platform end (physics.md §3.1)"),
+    const VARIABLES: &'static [Variable] = fmu_support::variables![&robot::variables(0), &[
         param("K_p", K_P, 600.0, "N.m/rad").desc("Proportional gain (physics.md §7)"),
         param("K_d", K_D, 20.0, "N.m.s/rad").desc("Derivative gain"),
         param("tau_max", TAU_MAX, 40.0, "N.m").desc("Joint torque limit (saturation)"),
@@ -180,7 +126,7 @@ impl Model for JointControl {
         out("theta_d[2]", THETA_D[1], "rad", SEGMENT).desc("Desired joint angle 2"),
         out("theta_d[3]", THETA_D[2], "rad", SEGMENT).desc("Desired joint angle 3"),
         Variable::boolean("saturated", SATURATED).output().depends_on(ALL).desc("Some |tau_i| reached tau_max"),
-    ];
+    ]];
 
     fn new(v: &Values) -> Result<Self, ModelError> {
         let gains = JointGains {
@@ -191,7 +137,7 @@ impl Model for JointControl {
         };
         let ctrl = JointController::new(gains).map_err(|e| ModelError::new(e.to_string()))?;
         Ok(JointControl {
-            delta: robot(v)?,
+            delta: robot::delta(robot::params(v, 0))?,
             ctrl,
             t: 0.0,
             cmd: None,
@@ -236,8 +182,7 @@ impl Model for JointControl {
 
     fn get_real(&self, vr: u32) -> Option<f64> {
         let cmd = self.cmd.as_ref()?;
-        let pick =
-            |vrs: [u32; 3], x: &Vector3<f64>| vrs.iter().position(|&r| r == vr).map(|i| x[i]);
+        let pick = |vrs, x| fmu_support::pick(vr, vrs, x);
         pick(TAU, &cmd.tau)
             .or_else(|| pick(P_D, &cmd.reference.p))
             .or_else(|| pick(THETA_D, &cmd.theta_d))
@@ -266,7 +211,7 @@ mod tests {
     fn start_values_are_the_models_defaults() {
         let v = Values::from_starts(JointControl::VARIABLES);
         let m = JointControl::new(&v).expect("defaults are valid");
-        assert_eq!(m.delta.params(), &DeltaParams::default());
+        assert_eq!(m.delta.params(), &models::delta::DeltaParams::default());
         assert_eq!(m.ctrl.gains(), &JointGains::default());
         let home = m.delta.ik(&m.delta.params().home).expect("home");
         assert_eq!(<[f64; 3]>::from(home), v.reals(THETA_M));

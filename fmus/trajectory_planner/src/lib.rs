@@ -15,15 +15,15 @@
 //! factor when `isotropic`), `saturated` = some axis clamped (`models::planner::plan_segment`,
 //! as `Planner::update` in `models::closed_loop`). Update: the new segment is in force.
 //! Time: the segment planned in fmi2DoStep starts at the master's communication point t_k; the
-//! point an output read belongs to is t_start + n T, computed as t_start + (n p)/q with T = p/q the
-//! simplest fraction that rounds to T (1/120, 1/125 = 0.008 …), the double of the master's
-//! rational clock (n·50/6000 rounds as n/120 does); a T with no such fraction (q ≤ 10⁶) uses n·T.
+//! point an output read belongs to is tick n of `fmu_support::TickClock` (t_start + (n p)/q with
+//! T = p/q, rounded once as the master's rational clock is; n·T when T has no such fraction).
 //! Errors: v_max, a_lim or j_lim ≤ 0, period ≤ 0.
 
 use fmu_kit::{
     Model, ModelError, ModelInfo, StateReader, StateWriter, Values, Variability, Variable,
     export_fmi2,
 };
+use fmu_support::{TickClock, pick};
 use models::planner::{Limits, Planned, RefState, SaturationMode, Segment, T_VISUAL, plan_segment};
 use nalgebra::Vector3;
 
@@ -47,40 +47,6 @@ const PERIOD: u32 = 28;
 const NUM: u64 = 1;
 const DEN: u64 = 120;
 
-/// The simplest fraction p/q (q ≤ 10⁶, a continued-fraction convergent) whose quotient
-/// `p as f64 / q as f64` is exactly `x`: 1/120 for 1.0/120.0, 1/125 for 0.008.
-fn exact_fraction(x: f64) -> Option<(u64, u64)> {
-    const MAX_DEN: u64 = 1_000_000;
-    if !(x.is_finite() && x > 0.0) {
-        return None;
-    }
-    // Convergents h/k: h_{-2}/k_{-2} = 0/1, h_{-1}/k_{-1} = 1/0.
-    let (mut h0, mut h1, mut k0, mut k1) = (0u64, 1u64, 1u64, 0u64);
-    let mut r = x;
-    for _ in 0..64 {
-        let a = r.floor();
-        if a > MAX_DEN as f64 * 1e6 {
-            return None;
-        }
-        let a = a as u64;
-        let h = a.checked_mul(h1)?.checked_add(h0)?;
-        let k = a.checked_mul(k1)?.checked_add(k0)?;
-        if k > MAX_DEN {
-            return None;
-        }
-        if h as f64 / k as f64 == x {
-            return Some((h, k));
-        }
-        (h0, h1, k0, k1) = (h1, h, k1, k);
-        let rest = r - a as f64;
-        if rest <= 0.0 {
-            return None;
-        }
-        r = 1.0 / rest;
-    }
-    None
-}
-
 const SEG: &[&str] = &[
     "p_f[1]",
     "p_f[2]",
@@ -96,11 +62,8 @@ const INIT: &[&str] = &["P_meas[1]", "P_meas[2]", "P_meas[3]"];
 pub struct TrajectoryPlanner {
     limits: Limits,
     mode: SaturationMode,
-    /// The period T (s).
-    period: f64,
-    /// T = p/q exactly, when a fraction with q ≤ 10⁶ rounds to T.
-    fraction: Option<(u64, u64)>,
-    t_start: f64,
+    /// The period T and the time of step n.
+    clock: TickClock,
     steps: u64,
     /// The segment in force; `None` before the first step (then: at rest at P_meas).
     segment: Option<Segment>,
@@ -110,17 +73,14 @@ pub struct TrajectoryPlanner {
 impl TrajectoryPlanner {
     /// The reference at t from the segment in force, and the segment planned at t (§5).
     fn plan(&self, v: &Values, t: f64) -> Result<(RefState, Planned), ModelError> {
-        let rest = || Segment::rest(t, self.period, Vector3::from(v.reals(P_MEAS)));
+        let period = self.clock.period();
+        let rest = || Segment::rest(t, period, Vector3::from(v.reals(P_MEAS)));
         let r = self.segment.unwrap_or_else(rest).eval(t);
         let p_f = Vector3::from(v.reals(P_F));
-        let planned = plan_segment(t, self.period, r.p, r.v, p_f, &self.limits, self.mode)
+        let planned = plan_segment(t, period, r.p, r.v, p_f, &self.limits, self.mode)
             .map_err(|e| ModelError::new(e.to_string()))?;
         Ok((r, planned))
     }
-}
-
-fn pick(vr: u32, vrs: [u32; 3], x: &Vector3<f64>) -> Option<f64> {
-    vrs.iter().position(|&r| r == vr).map(|i| x[i])
 }
 
 impl Model for TrajectoryPlanner {
@@ -174,12 +134,7 @@ impl Model for TrajectoryPlanner {
         limits
             .validate()
             .map_err(|e| ModelError::new(e.to_string()))?;
-        let period = v.real(PERIOD);
-        if !(period.is_finite() && period > 0.0) {
-            return Err(ModelError::new(format!(
-                "parameter period = {period} is invalid: it must be finite and > 0 s"
-            )));
-        }
+        let clock = TickClock::new(fmu_support::period(v, PERIOD)?);
         let mode = if v.boolean(ISOTROPIC) {
             SaturationMode::Isotropic
         } else {
@@ -188,9 +143,7 @@ impl Model for TrajectoryPlanner {
         Ok(TrajectoryPlanner {
             limits,
             mode,
-            period,
-            fraction: exact_fraction(period),
-            t_start: 0.0,
+            clock,
             steps: 0,
             segment: None,
             out: None,
@@ -198,18 +151,13 @@ impl Model for TrajectoryPlanner {
     }
 
     fn initialize(&mut self, _: &Values, t0: f64) -> Result<(), ModelError> {
-        self.t_start = t0;
+        self.clock.t_start = t0;
         Ok(())
     }
 
     fn outputs(&mut self, v: &Values) -> Result<(), ModelError> {
         // The master's time k/R of this point exactly: n p/q is rounded once, as k/R is.
-        let t = self.t_start
-            + match self.fraction {
-                Some((p, q)) => (self.steps * p) as f64 / q as f64,
-                None => self.steps as f64 * self.period,
-            };
-        self.out = Some(self.plan(v, t)?);
+        self.out = Some(self.plan(v, self.clock.time(self.steps))?);
         Ok(())
     }
 
@@ -239,11 +187,11 @@ impl Model for TrajectoryPlanner {
     }
 
     fn period(&self) -> Option<f64> {
-        Some(self.period)
+        Some(self.clock.period())
     }
 
     fn save_state(&self, w: &mut StateWriter) {
-        w.f64(self.t_start);
+        w.f64(self.clock.t_start);
         w.u64(self.steps);
         w.bool(self.segment.is_some());
         if let Some(s) = &self.segment {
@@ -255,7 +203,7 @@ impl Model for TrajectoryPlanner {
     }
 
     fn load_state(&mut self, r: &mut StateReader<'_>) -> Result<(), ModelError> {
-        (self.t_start, self.steps) = (r.f64()?, r.u64()?);
+        (self.clock.t_start, self.steps) = (r.f64()?, r.u64()?);
         self.segment = None;
         if r.bool()? {
             let mut times = [0.0; 2];
@@ -287,23 +235,11 @@ mod tests {
         let m = TrajectoryPlanner::new(&Values::from_starts(TrajectoryPlanner::VARIABLES))
             .expect("defaults are valid");
         let d = PlannerConfig::default();
-        assert_eq!((m.limits, m.mode, m.period), (d.limits, d.mode, d.period));
-        assert_eq!(m.fraction, Some((NUM, DEN)));
-    }
-
-    #[test]
-    fn exact_fraction_recovers_the_simple_periods() {
-        assert_eq!(exact_fraction(1.0 / 120.0), Some((1, 120)));
-        assert_eq!(exact_fraction(0.008), Some((1, 125)));
-        assert_eq!(exact_fraction(0.0005), Some((1, 2000)));
-        assert_eq!(exact_fraction(0.003), Some((3, 1000)));
-        assert_eq!(exact_fraction(2.5), Some((5, 2)));
-        assert_eq!(exact_fraction(std::f64::consts::PI), None);
-        assert_eq!(exact_fraction(0.0), None);
-        // n p/q is the master's k/R: tick n of 1/125 s on the 1/2000 s grid is k = 16 n.
-        for n in 0..2000u64 {
-            assert_eq!(n as f64 / 125.0, (16 * n) as f64 / 2000.0);
-        }
+        assert_eq!(
+            (m.limits, m.mode, m.clock.period()),
+            (d.limits, d.mode, d.period)
+        );
+        assert_eq!(m.clock.fraction(), Some((NUM, DEN)));
     }
 }
 

@@ -21,9 +21,8 @@
 //! status: 0 waiting, 1 tracking, 2 scaled, 10 no estimate, 11 workspace, 12 unreachable,
 //! 13 singular, 14 ill-conditioned (`VcStatus::code`). `latency` r (1..=15, the pose buffer) is the
 //! camera's; the compensation uses each frame's own age t_k − t_capture, rT in the loop.
-//! Tick k is at t_k = t_start + k T, computed as t_start + (k p)/q with T = p/q the simplest
-//! fraction that rounds to T (1/120, 1/125 = 0.008 …), so t_k is the double the master's rational
-//! clock gives (k·50/6000 rounds as k/120 does); a T with no such fraction (q ≤ 10⁶) uses k·T.
+//! Tick k is at t_k = t_start + k T, tick k of `fmu_support::TickClock` (t_start + (k p)/q with
+//! T = p/q, rounded once as the master's rational clock is; k·T when T has no such fraction).
 //! Errors: period ≤ 0, and the ranges of `models::visual_control::VcConfig::validate`.
 //! Outputs read with inputs that give no tick (the frame of the previous tick again, as an
 //! importer sees that reads right after fmi2DoStep) stay those of the last tick computed.
@@ -35,18 +34,17 @@ use fmu_kit::{
     Model, ModelError, ModelInfo, StateReader, StateWriter, Values, Variability, Variable,
     export_fmi2,
 };
+use fmu_support::{TickClock, camera, invalid as bad, pick, robot, variable_name};
 use models::camera::{CameraError, CameraParams, Frame, Measurement};
-use models::delta::{Delta, DeltaError, DeltaParams};
+use models::delta::{Delta, DeltaParams};
 use models::visual_control::{
     Law, POSE_BUFFER_LEN, PlannerInterface, VcConfig, VcError, VcInput, VcOutput, VcState,
     VcStatus, VelocityEstimator, VisualController, Workspace,
 };
 use nalgebra::Vector3;
 
-// Value references 0..=10 are the robot parameters H, h, a, b, m_p, m_a, m_b, I_m, b_v, g, r_b.
-const EPS_S: u32 = 11;
-const EPS_N: u32 = 12;
-const KAPPA_MAX: u32 = 13;
+// Value references 0..=10 are the robot parameters H … r_b (`fmu_support::robot`).
+const EPS_S: u32 = 11; // eps_s, eps_N, kappa_max
 const P_STAR: [u32; 3] = [14, 15, 16];
 const LAW: u32 = 17;
 const V_STAR: [u32; 3] = [18, 19, 20];
@@ -59,8 +57,7 @@ const ESTIMATOR: u32 = 26;
 const ALPHA: u32 = 27;
 const BETA: u32 = 28;
 const INTERFACE: u32 = 29;
-// 30..=38: f, c_x, c_y, width, height, ball_radius, offset[1..3].
-const OFFSET: [u32; 3] = [36, 37, 38];
+const CAMERA: u32 = 30; // 30..=38: f … offset[3] (`fmu_support::camera`)
 const WORKSPACE: u32 = 39;
 const WS: [u32; 3] = [40, 41, 42];
 const U: u32 = 43;
@@ -114,56 +111,15 @@ pub struct VisualControllerFmu {
     delta: Delta,
     vc: VisualController,
     v_star: Vector3<f64>,
-    t_start: f64,
-    /// Visual ticks stepped since `t_start` (the current point is t_start + ticks·T).
+    /// The time of tick n (the current point is tick `ticks`).
+    clock: TickClock,
+    /// Visual ticks stepped since `clock.t_start`.
     ticks: u64,
-    /// T = p/q exactly, when a fraction with q ≤ 10⁶ rounds to T.
-    fraction: Option<(u64, u64)>,
     out: Option<VcOutput>,
-}
-
-/// The simplest fraction p/q (q ≤ 10⁶, a continued-fraction convergent) whose quotient
-/// `p as f64 / q as f64` is exactly `x`: 1/120 for 1.0/120.0, 1/125 for 0.008.
-fn exact_fraction(x: f64) -> Option<(u64, u64)> {
-    const MAX_DEN: u64 = 1_000_000;
-    if !(x.is_finite() && x > 0.0) {
-        return None;
-    }
-    // Convergents h/k: h_{-2}/k_{-2} = 0/1, h_{-1}/k_{-1} = 1/0.
-    let (mut h0, mut h1, mut k0, mut k1) = (0u64, 1u64, 1u64, 0u64);
-    let mut r = x;
-    for _ in 0..64 {
-        let a = r.floor();
-        if a > MAX_DEN as f64 * 1e6 {
-            return None;
-        }
-        let a = a as u64;
-        let h = a.checked_mul(h1)?.checked_add(h0)?;
-        let k = a.checked_mul(k1)?.checked_add(k0)?;
-        if k > MAX_DEN {
-            return None;
-        }
-        if h as f64 / k as f64 == x {
-            return Some((h, k));
-        }
-        (h0, h1, k0, k1) = (h1, h, k1, k);
-        let rest = r - a as f64;
-        if rest <= 0.0 {
-            return None;
-        }
-        r = 1.0 / rest;
-    }
-    None
 }
 
 fn vec3(v: &Values, vrs: [u32; 3]) -> Vector3<f64> {
     Vector3::from(v.reals(vrs))
-}
-
-fn bad(var: &str, value: impl std::fmt::Display, why: &str) -> ModelError {
-    ModelError::new(format!(
-        "parameter {var} = {value} is invalid: it must be {why}"
-    ))
 }
 
 /// An Integer option: `choices[value]`, or an error listing the meanings.
@@ -182,34 +138,10 @@ fn choose<T: Copy>(
 }
 
 fn renamed(name: &str) -> &str {
-    const NAMES: [(&str, &str); 19] = [
-        ("base_radius", "H"),
-        ("platform_radius", "h"),
-        ("arm_length", "a"),
-        ("forearm_length", "b"),
-        ("platform_mass", "m_p"),
-        ("half_arm_mass", "m_a"),
-        ("half_forearm_mass", "m_b"),
-        ("motor_inertia", "I_m"),
-        ("viscous_friction", "b_v"),
-        ("gravity", "g"),
-        ("forearm_split", "r_b"),
-        ("inverse_singularity_threshold", "eps_s"),
-        ("direct_singularity_threshold", "eps_N"),
-        ("condition_limit", "kappa_max"),
-        ("focal", "f"),
-        ("cx", "c_x"),
-        ("cy", "c_y"),
-        ("p_ec", "offset"),
-        (
-            "workspace",
-            "workspace_radius, workspace_z_min < workspace_z_max",
-        ),
-    ];
-    NAMES
-        .iter()
-        .find(|(field, _)| *field == name)
-        .map_or(name, |n| n.1)
+    match name {
+        "workspace" => "workspace_radius, workspace_z_min < workspace_z_max",
+        _ => variable_name(name),
+    }
 }
 
 fn vc_error(e: VcError) -> ModelError {
@@ -223,38 +155,9 @@ fn vc_error(e: VcError) -> ModelError {
     }
 }
 
-fn delta_error(e: DeltaError) -> ModelError {
-    match e {
-        DeltaError::InvalidParameter {
-            name,
-            value,
-            requirement,
-        } => bad(renamed(name), value, requirement),
-        other => ModelError::new(format!("the parameters give no usable robot: {other}")),
-    }
-}
-
 /// The settings of the table (physics.md §2.1, §6.2–§6.5).
 fn settings(v: &Values) -> Result<(DeltaParams, VcConfig), ModelError> {
-    let [base, platform, a, b, m_p, m_a, m_b, i_m, b_v, g, r_b] =
-        v.reals([0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10]);
-    let robot = DeltaParams {
-        base_radius: base,
-        platform_radius: platform,
-        arm_length: a,
-        forearm_length: b,
-        platform_mass: m_p,
-        half_arm_mass: m_a,
-        half_forearm_mass: m_b,
-        motor_inertia: i_m,
-        viscous_friction: b_v,
-        gravity: g,
-        forearm_split: r_b,
-        inverse_singularity_threshold: v.real(EPS_S),
-        direct_singularity_threshold: v.real(EPS_N),
-        condition_limit: v.real(KAPPA_MAX),
-        ..DeltaParams::default()
-    };
+    let robot = robot::with_thresholds(robot::params(v, 0), v, EPS_S);
     let r = v.integer(LATENCY);
     let latency = usize::try_from(r)
         .ok()
@@ -269,7 +172,6 @@ fn settings(v: &Values) -> Result<(DeltaParams, VcConfig), ModelError> {
             beta: v.real(BETA),
         },
     ];
-    let [f, c_x, c_y, width, height, ball_radius] = v.reals([30, 31, 32, 33, 34, 35]);
     let [radius, z_min, z_max] = v.reals(WS);
     let config = VcConfig {
         law: choose(
@@ -299,15 +201,8 @@ fn settings(v: &Values) -> Result<(DeltaParams, VcConfig), ModelError> {
             "0 (half-sum) or 1 (literal)",
         )?,
         camera: CameraParams {
-            p_ec: vec3(v, OFFSET),
-            focal: f,
-            cx: c_x,
-            cy: c_y,
-            width,
-            height,
-            ball_radius,
             latency,
-            ..CameraParams::default()
+            ..camera::params(v, CAMERA)
         },
         workspace: v.boolean(WORKSPACE).then_some(Workspace {
             radius,
@@ -351,10 +246,6 @@ impl VisualControllerFmu {
     }
 }
 
-fn pick(vr: u32, vrs: [u32; 3], x: &Vector3<f64>) -> Option<f64> {
-    vrs.iter().position(|&r| r == vr).map(|i| x[i])
-}
-
 impl Model for VisualControllerFmu {
     const INFO: ModelInfo = ModelInfo::periodic(
         "visual_controller",
@@ -365,21 +256,8 @@ impl Model for VisualControllerFmu {
     .stop_time(1.0);
 
     #[rustfmt::skip]
-    const VARIABLES: &'static [Variable] = &[
-        Variable::real("H", 0).parameter().start(0.200).unit("m").desc("Base radius, O to motor axis (physics.md §2.1)"),
-        Variable::real("h", 1).parameter().start(0.050).unit("m").desc("Platform radius, P to forearm joint C_i"),
-        Variable::real("a", 2).parameter().start(0.300).unit("m").desc("Arm (input link) length"),
-        Variable::real("b", 3).parameter().start(0.800).unit("m").desc("Forearm (parallelogram) length"),
-        Variable::real("m_p", 4).parameter().start(1.00).unit("kg").desc("Platform + camera + paddle mass"),
-        Variable::real("m_a", 5).parameter().start(0.40).unit("kg").desc("Half of the arm mass (at A_i and B_i)"),
-        Variable::real("m_b", 6).parameter().start(0.15).unit("kg").desc("Half of the forearm-pair mass (at B_i and C_i)"),
-        Variable::real("I_m", 7).parameter().start(0.010).unit("kg.m2").desc("Motor + gearbox + shaft inertia at the joint"),
-        Variable::real("b_v", 8).parameter().start(0.0).unit("N.m.s/rad").desc("Joint viscous friction"),
-        Variable::real("g", 9).parameter().start(9.81).unit("m/s2").desc("Gravity, along -e_z"),
-        Variable::real("r_b", 10).parameter().start(0.5).unit("1").desc("Forearm mass fraction at the platform end (physics.md §3.1)"),
-        Variable::real("eps_s", EPS_S).parameter().start(0.05).unit("1").desc("Inverse-singularity threshold on |s_i|/(a b) (physics.md §2.6)"),
-        Variable::real("eps_N", EPS_N).parameter().start(0.05).unit("1").desc("Direct-singularity threshold on |det N|/b^3"),
-        Variable::real("kappa_max", KAPPA_MAX).parameter().start(10.0).unit("1").desc("Condition-number limit: hold above it"),
+    const VARIABLES: &'static [Variable] = fmu_support::variables![
+        &robot::variables(0), &robot::singularity_variables(EPS_S), &[
         Variable::real("p_star[1]", P_STAR[0]).parameter().start(0.0).unit("m").desc("Target ^C p* of the ball, camera frame x (initial, law 1)"),
         Variable::real("p_star[2]", P_STAR[1]).parameter().start(0.0).unit("m").desc("Target ^C p*, camera frame y"),
         Variable::real("p_star[3]", P_STAR[2]).parameter().start(0.35).unit("m").desc("Target ^C p*, camera frame z (depth)"),
@@ -396,15 +274,7 @@ impl Model for VisualControllerFmu {
         Variable::real("alpha", ALPHA).parameter().start(0.5).unit("1").desc("Alpha-beta position gain, (0, 1]"),
         Variable::real("beta", BETA).parameter().start(0.1).unit("1").desc("Alpha-beta velocity gain, (0, 2)"),
         Variable::integer("interface", INTERFACE).parameter().start_int(0).desc("p_f: 0 p_ref + (T/2)(v_ref + u) (§6.5), 1 p_ref + T u"),
-        Variable::real("f", 30).parameter().start(800.0).unit("px").desc("Focal length (> 0)"),
-        Variable::real("c_x", 31).parameter().start(320.0).unit("px").desc("Principal point, column"),
-        Variable::real("c_y", 32).parameter().start(240.0).unit("px").desc("Principal point, row"),
-        Variable::real("width", 33).parameter().start(640.0).unit("px").desc("Image width (> 0)"),
-        Variable::real("height", 34).parameter().start(480.0).unit("px").desc("Image height (> 0)"),
-        Variable::real("ball_radius", 35).parameter().start(0.020).unit("m").desc("Ball radius rho_b (> 0)"),
-        Variable::real("offset[1]", OFFSET[0]).parameter().start(0.0).unit("m").desc("Lens centre from P, ^E p_C x"),
-        Variable::real("offset[2]", OFFSET[1]).parameter().start(0.0).unit("m").desc("Lens centre from P, ^E p_C y"),
-        Variable::real("offset[3]", OFFSET[2]).parameter().start(-0.05).unit("m").desc("Lens centre from P, ^E p_C z"),
+    ], &camera::variables(CAMERA), &[
         Variable::boolean("workspace", WORKSPACE).parameter().start_bool(true).desc("Hold when p_f leaves the workspace cylinder (else reachability only)"),
         Variable::real("workspace_radius", WS[0]).parameter().start(0.30).unit("m").desc("Workspace cylinder radius (physics.md §2.1)"),
         Variable::real("workspace_z_min", WS[1]).parameter().start(-0.95).unit("m").desc("Workspace lowest z"),
@@ -436,41 +306,32 @@ impl Model for VisualControllerFmu {
         Variable::real("e_hat[2]", E_HAT[1]).output().depends_on(MEAS).variability(Variability::Discrete).unit("m").desc("Delay-compensated error y"),
         Variable::real("e_hat[3]", E_HAT[2]).output().depends_on(MEAS).variability(Variability::Discrete).unit("m").desc("Delay-compensated error z"),
         Variable::boolean("hold", HOLD).output().depends_on(ALL).desc("u = 0 this tick (status >= 10)"),
-    ];
+    ]];
 
     fn new(v: &Values) -> Result<Self, ModelError> {
-        let period = v.real(PERIOD);
-        if !(period.is_finite() && period > 0.0) {
-            return Err(bad("period", period, "finite and > 0 s"));
-        }
+        let clock = TickClock::new(fmu_support::period(v, PERIOD)?);
         let (robot, config) = settings(v)?;
-        let delta = Delta::new(robot).map_err(delta_error)?;
+        let delta = robot::delta(robot)?;
         let vc = VisualController::new(config).map_err(vc_error)?;
         let v_star = vec3(v, V_STAR);
         Ok(VisualControllerFmu {
             delta,
             vc,
             v_star,
-            t_start: 0.0,
+            clock,
             ticks: 0,
-            fraction: exact_fraction(period),
             out: None,
         })
     }
 
     fn initialize(&mut self, _: &Values, t0: f64) -> Result<(), ModelError> {
-        self.t_start = t0;
+        self.clock.t_start = t0;
         Ok(())
     }
 
     fn outputs(&mut self, v: &Values) -> Result<(), ModelError> {
         // The master's time k/R of this point exactly: n p/q is rounded once, as k/R is.
-        let t = self.t_start
-            + match self.fraction {
-                Some((p, q)) => (self.ticks * p) as f64 / q as f64,
-                None => self.ticks as f64 * self.vc.config().period,
-            };
-        match self.tick(v, t) {
+        match self.tick(v, self.clock.time(self.ticks)) {
             Ok((_, _, out)) => self.out = Some(out),
             // Inputs that give no tick yet (the last frame again, read right after a step):
             // keep the last outputs; fmi2DoStep reports the error if the inputs keep it.
@@ -517,7 +378,7 @@ impl Model for VisualControllerFmu {
     }
 
     fn save_state(&self, w: &mut StateWriter) {
-        w.f64(self.t_start);
+        w.f64(self.clock.t_start);
         w.u64(self.ticks);
         state_to(w, &self.vc.state());
         w.bool(self.out.is_some());
@@ -527,7 +388,7 @@ impl Model for VisualControllerFmu {
     }
 
     fn load_state(&mut self, r: &mut StateReader<'_>) -> Result<(), ModelError> {
-        self.t_start = r.f64()?;
+        self.clock.t_start = r.f64()?;
         self.ticks = r.u64()?;
         let state = state_from(r)?;
         self.vc.restore(&state).map_err(vc_error)?;
