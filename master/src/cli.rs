@@ -319,6 +319,34 @@ fn run(args: &RunArgs) -> Result<(), Failure> {
     Ok(())
 }
 
+/// `theta[1], theta[2], theta[3]` -> `theta[1..3]`; other names unchanged, comma-separated.
+fn compact(names: &[&str]) -> String {
+    let mut out: Vec<String> = Vec::new();
+    let mut i = 0;
+    while i < names.len() {
+        let base = names[i].split_once('[').map(|(b, _)| b);
+        let mut j = i + 1;
+        while base.is_some() && j < names.len() && names[j].split_once('[').map(|(b, _)| b) == base
+        {
+            j += 1;
+        }
+        match (base, j - i) {
+            (Some(b), n) if n > 1 => {
+                let last = names[j - 1]
+                    .rsplit_once('[')
+                    .map_or("", |(_, r)| r.trim_end_matches(']'));
+                let first = names[i]
+                    .rsplit_once('[')
+                    .map_or("", |(_, r)| r.trim_end_matches(']'));
+                out.push(format!("{b}[{first}..{last}]"));
+            }
+            _ => out.push(names[i].to_string()),
+        }
+        i = j;
+    }
+    out.join(", ")
+}
+
 /// Keeps the recorded columns whose names match one of `patterns` (for `--plot-signals`).
 fn keep_columns(memory: &mut crate::recorder::MemoryRecorder, patterns: &[String]) {
     let keep: Vec<bool> = memory
@@ -427,6 +455,33 @@ fn info(args: &FileArgs) -> Result<(), Failure> {
         .map(|&c| system.components[c].name.as_str())
         .collect();
     let _ = writeln!(out, "visit order: {}", order.join(", "));
+    // Step 1 port by port: which outputs each visit reads (a component may appear twice).
+    let _ = writeln!(
+        out,
+        "outputs read at each instant, in order (feedthrough resolved per port):"
+    );
+    for v in &schedule.visits {
+        let c = &system.components[v.component];
+        if v.outputs.is_empty() {
+            continue;
+        }
+        let names: Vec<&str> = v
+            .outputs
+            .iter()
+            .map(|&o| c.outputs[o].name.as_str())
+            .collect();
+        let after = if v.inputs.is_empty() {
+            String::new()
+        } else {
+            let ins: Vec<&str> = v
+                .inputs
+                .iter()
+                .map(|&i| c.inputs[i].name.as_str())
+                .collect();
+            format!(" after setting {}", compact(&ins))
+        };
+        let _ = writeln!(out, "  {}: {}{after}", c.name, compact(&names));
+    }
     let events = schedule.events(INFO_EVENTS);
     let _ = writeln!(
         out,

@@ -39,6 +39,7 @@ pub enum RunError {
 }
 
 /// The first NaN among `values` (read from outputs `vrs` of `component`) as an error.
+#[inline]
 fn nan_check(
     system: &System,
     component: usize,
@@ -46,20 +47,33 @@ fn nan_check(
     values: &[f64],
     time: f64,
 ) -> Result<(), RunError> {
-    let Some(j) = values.iter().position(|v| v.is_nan()) else {
-        return Ok(());
-    };
+    if values.iter().any(|v| v.is_nan()) {
+        return Err(not_a_number(system, component, vrs, values, time));
+    }
+    Ok(())
+}
+
+#[cold]
+#[inline(never)]
+fn not_a_number(
+    system: &System,
+    component: usize,
+    vrs: &[u32],
+    values: &[f64],
+    time: f64,
+) -> RunError {
+    let j = values.iter().position(|v| v.is_nan()).unwrap_or(0);
     let c = &system.components[component];
     let variable = c
         .outputs
         .iter()
         .find(|p| p.vr == vrs[j])
         .map_or_else(|| format!("valueReference {}", vrs[j]), |p| p.name.clone());
-    Err(RunError::NotANumber {
+    RunError::NotANumber {
         component: c.name.clone(),
         variable,
         time,
-    })
+    }
 }
 
 /// Options that do not change the results.
@@ -108,17 +122,27 @@ struct Inputs {
 }
 
 impl Inputs {
+    /// Fills the batches from the store and sets them; an empty set costs three compares.
+    #[inline(always)]
     fn set(&mut self, unit: &mut dyn Unit, store: &Store) -> Result<(), UnitError> {
-        self.real.fill(&store.real);
-        self.int.fill(&store.int);
-        self.boolean.fill(&store.boolean);
+        if self.real.vrs.is_empty() && self.int.vrs.is_empty() && self.boolean.vrs.is_empty() {
+            return Ok(());
+        }
+        self.set_some(unit, store)
+    }
+
+    #[inline(never)]
+    fn set_some(&mut self, unit: &mut dyn Unit, store: &Store) -> Result<(), UnitError> {
         if !self.real.vrs.is_empty() {
+            self.real.fill(&store.real);
             unit.set_real(&self.real.vrs, &self.real.vals)?;
         }
         if !self.int.vrs.is_empty() {
+            self.int.fill(&store.int);
             unit.set_integer(&self.int.vrs, &self.int.vals)?;
         }
         if !self.boolean.vrs.is_empty() {
+            self.boolean.fill(&store.boolean);
             unit.set_boolean(&self.boolean.vrs, &self.boolean.vals)?;
         }
         Ok(())
@@ -215,8 +239,8 @@ pub struct Runner<'s> {
     /// Per component: the next tick at which it takes part (`Schedule::next_part` of its last
     /// point), so an event needs no grid arithmetic to find who takes part.
     next: Vec<u64>,
-    /// Per component: its period in ticks (`None`: continuous).
-    period: Vec<Option<u64>>,
+    /// Per component: its period in ticks (`None`: continuous) and that period in s.
+    period: Vec<Option<(u64, f64)>>,
     stats: RunStats,
 }
 
@@ -370,7 +394,11 @@ impl<'s> Runner<'s> {
             visits,
             active: Vec::with_capacity(system.components.len()),
             next: vec![0; system.components.len()],
-            period: schedule.period_ticks.clone(),
+            period: schedule
+                .period_ticks
+                .iter()
+                .map(|p| p.map(|p| (p, schedule.duration(p))))
+                .collect(),
             is_active: vec![false; system.components.len()],
             stats: RunStats::default(),
         }
@@ -646,18 +674,23 @@ impl<'s> Runner<'s> {
     fn step_active(&mut self, units: &mut [Box<dyn Unit>], k: u64, t: f64) -> Result<(), RunError> {
         let sched = self.schedule;
         for &i in &self.active {
-            let next = match self.period[i] {
-                // Active, so k is a multiple of p: `next_part` without the division.
-                Some(p) => k.saturating_add(p),
-                None => sched.next_part(i, k),
+            let (next, h) = match self.period[i] {
+                // Active, so k is a multiple of p: `next_part` without the division, and the
+                // step is one period (a saturated `next` lies beyond the stop).
+                Some((p, h)) => (k.saturating_add(p), h),
+                None => {
+                    let next = sched.next_part(i, k);
+                    (next, sched.duration(next.saturating_sub(k)))
+                }
             };
             debug_assert_eq!(next, sched.next_part(i, k));
             self.next[i] = next;
             if next > sched.stop_ticks {
                 continue;
             }
+            debug_assert_eq!(h.to_bits(), sched.duration(next - k).to_bits());
             units[i]
-                .do_step(t, sched.duration(next - k))
+                .do_step(t, h)
                 .map_err(|e| at(e, &self.comps[i].name, t))?;
             self.stats.steps += 1;
         }

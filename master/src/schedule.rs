@@ -317,12 +317,24 @@ impl Schedule {
     /// bit-identical to `k as f64 / 120.0`.
     #[inline]
     pub fn time(&self, k: u64) -> f64 {
+        // The common case in 64-bit arithmetic: the same integers, so the same bits as below.
+        if let Ok(s) = i64::try_from(self.start_ticks)
+            && let Ok(k) = i64::try_from(k)
+            && let Some(n) = s
+                .checked_add(k)
+                .and_then(|a| a.checked_mul(self.tick.num()))
+            && n.unsigned_abs() < EXACT_INT as u64
+            && self.tick.den() < EXACT_INT as i64
+        {
+            return n as f64 / self.tick.den() as f64;
+        }
         let n = (self.start_ticks + k as i128) * self.tick.num() as i128;
         let d = self.tick.den() as i128;
         if n.abs() < EXACT_INT && d < EXACT_INT {
             // Both exact in f64: one correctly rounded division gives the same bits as the
-            // reduced fraction below would (the quotient is the same real number).
-            return n as f64 / d as f64;
+            // reduced fraction below would (the quotient is the same real number). Through
+            // i64, which converts exactly and without the 128-bit `__floattidf`.
+            return n as i64 as f64 / d as i64 as f64;
         }
         let g = gcd_i128(n, d).max(1);
         let (n, d) = (n / g, d / g);
@@ -337,11 +349,19 @@ impl Schedule {
     /// Length of `ticks` ticks, s (exact integers, one rounding).
     #[inline]
     pub fn duration(&self, ticks: u64) -> f64 {
+        // As in `time`: 64-bit arithmetic when it is exact.
+        if let Ok(t) = i64::try_from(ticks)
+            && let Some(n) = t.checked_mul(self.tick.num())
+            && n < EXACT_INT as i64
+            && self.tick.den() < EXACT_INT as i64
+        {
+            return n as f64 / self.tick.den() as f64;
+        }
         let n = ticks as i128 * self.tick.num() as i128;
         let d = self.tick.den() as i128;
         if n < EXACT_INT && d < EXACT_INT {
             // As in `time`: exact operands, so the same bits as the reduced fraction.
-            return n as f64 / d as f64;
+            return n as i64 as f64 / d as i64 as f64;
         }
         let g = gcd_i128(n, d).max(1);
         (n / g) as f64 / (d / g) as f64
@@ -701,21 +721,27 @@ fn feedthrough_order(system: &System) -> Result<Ordering, ScheduleError> {
         .iter()
         .map(|c| vec![false; c.inputs.len()])
         .collect();
-    let visits = order
-        .into_iter()
-        .map(|i| {
-            let node = &nodes[i];
-            let c = node.component;
-            let inputs = (0..system.components[c].inputs.len())
-                .filter(|&k| node.needs(k) && !std::mem::replace(&mut set[c][k], true))
-                .collect();
-            Visit {
+    let mut visits: Vec<Visit> = Vec::with_capacity(order.len());
+    for i in order {
+        let node = &nodes[i];
+        let c = node.component;
+        let inputs: Vec<usize> = (0..system.components[c].inputs.len())
+            .filter(|&k| node.needs(k) && !std::mem::replace(&mut set[c][k], true))
+            .collect();
+        // Consecutive groups of one component merge into one visit (one set, one get): no other
+        // component is visited in between, so the values seen are the same.
+        match visits.last_mut() {
+            Some(last) if last.component == c => {
+                last.inputs.extend(inputs);
+                last.outputs.extend(&node.outputs);
+            }
+            _ => visits.push(Visit {
                 component: c,
                 inputs,
                 outputs: node.outputs.clone(),
-            }
-        })
-        .collect();
+            }),
+        }
+    }
     Ok((visits, delayed, warnings))
 }
 

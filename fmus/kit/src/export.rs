@@ -3,12 +3,13 @@
 //! Here live the only pointer dereferences of the kit: null checks, slices from C arrays,
 //! and `catch_unwind` around every entry (a panic becomes fmi2Fatal, never an abort).
 
-use crate::instance::{DISCARD, ERROR, FATAL, Instance, OK, Snapshot, Status};
+use crate::instance::{
+    Boolean, DISCARD, ERROR, FATAL, Instance, Integer, OK, Real, Scalar, Snapshot, Status,
+};
 use crate::log::{self, Level, Logger, LoggerFn};
 use crate::model::Model;
 use crate::state::{Call, State};
 use crate::sys;
-use crate::table::{Value, VarType};
 use std::ffi::{CStr, CString, c_char};
 use std::panic::{AssertUnwindSafe, catch_unwind};
 
@@ -30,6 +31,7 @@ unsafe fn instance<'a, M: Model>(c: sys::fmi2Component) -> Option<&'a mut Instan
 }
 
 /// Run `body` on the instance if `call` is legal in its state, catching panics.
+#[inline]
 fn guarded<M: Model>(
     inst: Option<&mut Instance<M>>,
     func: &str,
@@ -39,22 +41,36 @@ fn guarded<M: Model>(
     // No instance, so no logger to report through.
     let Some(inst) = inst else { return ERROR };
     if !call.allowed(inst.state) {
-        return inst.fail(format!("{func}: illegal call in state {}", inst.state));
+        return illegal(inst, func);
     }
     match catch_silently(|| body(&mut *inst)) {
         Ok(status) => status,
-        Err(p) => {
-            inst.state = State::Fatal;
-            inst.log.log(
-                Level::Fatal,
-                &format!(
-                    "{func}: panic in the FMU: {}; the instance is now in state fatal (only fmi2FreeInstance is legal)",
-                    panic_text(p.as_ref())
-                ),
-            );
-            FATAL
-        }
+        Err(p) => panicked(inst, func, p),
     }
+}
+
+#[cold]
+#[inline(never)]
+fn illegal<M: Model>(inst: &Instance<M>, func: &str) -> Status {
+    inst.fail(format!("{func}: illegal call in state {}", inst.state))
+}
+
+#[cold]
+#[inline(never)]
+fn panicked<M: Model>(
+    inst: &mut Instance<M>,
+    func: &str,
+    p: Box<dyn std::any::Any + Send>,
+) -> Status {
+    inst.state = State::Fatal;
+    inst.log.log(
+        Level::Fatal,
+        &format!(
+            "{func}: panic in the FMU: {}; the instance is now in state fatal (only fmi2FreeInstance is legal)",
+            panic_text(p.as_ref())
+        ),
+    );
+    FATAL
 }
 
 /// [`guarded`] on the instance behind `c`.
@@ -101,6 +117,8 @@ unsafe fn out_slice<'a, T>(p: *mut T, n: usize) -> Option<&'a mut [T]> {
     Some(unsafe { std::slice::from_raw_parts_mut(p, n) })
 }
 
+#[cold]
+#[inline(never)]
 fn null_args<M: Model>(inst: &Instance<M>, func: &str) -> Status {
     inst.fail(format!(
         "{func}: NULL array for a non-zero number of values"
@@ -113,6 +131,7 @@ fn null_args<M: Model>(inst: &Instance<M>, func: &str) -> Status {
 pub const MAX_VALUES_PER_CALL: usize = 65536;
 
 /// fmi2Error if `n` exceeds [`MAX_VALUES_PER_CALL`].
+#[inline]
 fn check_count<M: Model>(
     inst: &Instance<M>,
     func: &str,
@@ -120,11 +139,17 @@ fn check_count<M: Model>(
     n: usize,
 ) -> Result<(), Status> {
     if n > MAX_VALUES_PER_CALL {
-        return Err(inst.fail(format!(
-            "{func}: {what} = {n} exceeds the limit of {MAX_VALUES_PER_CALL} values per call"
-        )));
+        return Err(too_many(inst, func, what, n));
     }
     Ok(())
+}
+
+#[cold]
+#[inline(never)]
+fn too_many<M: Model>(inst: &Instance<M>, func: &str, what: &str, n: usize) -> Status {
+    inst.fail(format!(
+        "{func}: {what} = {n} exceeds the limit of {MAX_VALUES_PER_CALL} values per call"
+    ))
 }
 
 /// fmi2GetTypesPlatform.
@@ -168,11 +193,15 @@ thread_local! {
 }
 
 /// `catch_unwind` with the panic hook silenced for this call.
+/// One thread-local access per call (in a cdylib each access is a `__tls_get_addr` call).
+#[inline]
 fn catch_silently<R>(f: impl FnOnce() -> R) -> std::thread::Result<R> {
-    let was = IN_FMU_CALL.with(|c| c.replace(true));
-    let r = catch_unwind(AssertUnwindSafe(f));
-    IN_FMU_CALL.with(|c| c.set(was));
-    r
+    IN_FMU_CALL.with(|flag| {
+        let was = flag.replace(true);
+        let r = catch_unwind(AssertUnwindSafe(f));
+        flag.set(was);
+        r
+    })
 }
 
 /// fmi2Instantiate: checks fmuType, GUID and callbacks; NULL (with a log line when a logger
@@ -349,14 +378,13 @@ simple_entry!(/// fmi2Reset.
     reset, "fmi2Reset", Call::Reset, reset);
 
 /// Shared body of fmi2Get{Real,Integer,Boolean}.
-unsafe fn get_typed<M: Model, T>(
+#[inline]
+unsafe fn get_typed<M: Model, T: Scalar>(
     c: sys::fmi2Component,
     func: &str,
-    ty: VarType,
     vr: *const sys::fmi2ValueReference,
     nvr: usize,
-    value: *mut T,
-    conv: impl Fn(Value) -> T,
+    value: *mut T::C,
 ) -> Status {
     guarded(
         // SAFETY: `c` per the caller's contract.
@@ -373,20 +401,19 @@ unsafe fn get_typed<M: Model, T>(
             }) else {
                 return null_args(inst, func);
             };
-            inst.get(func, ty, vrs, |i, v| out[i] = conv(v))
+            inst.get::<T>(func, vrs, out)
         },
     )
 }
 
 /// Shared body of fmi2Set{Real,Integer,Boolean}.
-unsafe fn set_typed<M: Model, T: Copy>(
+#[inline]
+unsafe fn set_typed<M: Model, T: Scalar>(
     c: sys::fmi2Component,
     func: &str,
-    ty: VarType,
     vr: *const sys::fmi2ValueReference,
     nvr: usize,
-    value: *const T,
-    conv: impl Fn(T) -> Value,
+    value: *const T::C,
 ) -> Status {
     guarded(
         // SAFETY: `c` per the caller's contract.
@@ -403,19 +430,9 @@ unsafe fn set_typed<M: Model, T: Copy>(
             }) else {
                 return null_args(inst, func);
             };
-            inst.set(func, ty, vrs, |i| conv(vals[i]))
+            inst.set::<T>(func, vrs, vals)
         },
     )
-}
-
-fn as_real(v: Value) -> f64 {
-    if let Value::Real(x) = v { x } else { f64::NAN }
-}
-fn as_int(v: Value) -> i32 {
-    if let Value::Integer(x) = v { x } else { 0 }
-}
-fn as_bool(v: Value) -> sys::fmi2Boolean {
-    matches!(v, Value::Boolean(true)) as sys::fmi2Boolean
 }
 
 /// fmi2GetReal.
@@ -429,7 +446,7 @@ pub unsafe fn get_real<M: Model>(
     value: *mut f64,
 ) -> Status {
     // SAFETY: see the function's contract.
-    unsafe { get_typed::<M, f64>(c, "fmi2GetReal", VarType::Real, vr, nvr, value, as_real) }
+    unsafe { get_typed::<M, Real>(c, "fmi2GetReal", vr, nvr, value) }
 }
 
 /// fmi2GetInteger.
@@ -443,17 +460,7 @@ pub unsafe fn get_integer<M: Model>(
     value: *mut i32,
 ) -> Status {
     // SAFETY: see the function's contract.
-    unsafe {
-        get_typed::<M, i32>(
-            c,
-            "fmi2GetInteger",
-            VarType::Integer,
-            vr,
-            nvr,
-            value,
-            as_int,
-        )
-    }
+    unsafe { get_typed::<M, Integer>(c, "fmi2GetInteger", vr, nvr, value) }
 }
 
 /// fmi2GetBoolean.
@@ -467,17 +474,7 @@ pub unsafe fn get_boolean<M: Model>(
     value: *mut sys::fmi2Boolean,
 ) -> Status {
     // SAFETY: see the function's contract.
-    unsafe {
-        get_typed::<M, sys::fmi2Boolean>(
-            c,
-            "fmi2GetBoolean",
-            VarType::Boolean,
-            vr,
-            nvr,
-            value,
-            as_bool,
-        )
-    }
+    unsafe { get_typed::<M, Boolean>(c, "fmi2GetBoolean", vr, nvr, value) }
 }
 
 /// fmi2SetReal (NaN and Inf rejected).
@@ -491,7 +488,7 @@ pub unsafe fn set_real<M: Model>(
     value: *const f64,
 ) -> Status {
     // SAFETY: see the function's contract.
-    unsafe { set_typed::<M, f64>(c, "fmi2SetReal", VarType::Real, vr, nvr, value, Value::Real) }
+    unsafe { set_typed::<M, Real>(c, "fmi2SetReal", vr, nvr, value) }
 }
 
 /// fmi2SetInteger.
@@ -505,17 +502,7 @@ pub unsafe fn set_integer<M: Model>(
     value: *const i32,
 ) -> Status {
     // SAFETY: see the function's contract.
-    unsafe {
-        set_typed::<M, i32>(
-            c,
-            "fmi2SetInteger",
-            VarType::Integer,
-            vr,
-            nvr,
-            value,
-            Value::Integer,
-        )
-    }
+    unsafe { set_typed::<M, Integer>(c, "fmi2SetInteger", vr, nvr, value) }
 }
 
 /// fmi2SetBoolean (any non-zero value is true).
@@ -529,17 +516,7 @@ pub unsafe fn set_boolean<M: Model>(
     value: *const sys::fmi2Boolean,
 ) -> Status {
     // SAFETY: see the function's contract.
-    unsafe {
-        set_typed::<M, sys::fmi2Boolean>(
-            c,
-            "fmi2SetBoolean",
-            VarType::Boolean,
-            vr,
-            nvr,
-            value,
-            |b| Value::Boolean(b != 0),
-        )
-    }
+    unsafe { set_typed::<M, Boolean>(c, "fmi2SetBoolean", vr, nvr, value) }
 }
 
 /// fmi2GetString / fmi2SetString: our FMUs have no String variables, so every value reference

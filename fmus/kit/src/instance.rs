@@ -98,18 +98,179 @@ pub(crate) struct Instance<M: Model> {
     values: Values,
     model: Option<M>,
     outputs_dirty: bool,
-    /// Table position by value reference (`usize::MAX`: unknown).
-    index: Vec<usize>,
+    /// What fmi2Get*/fmi2Set* need to know, by value reference (dense; holes are unknown).
+    refs: Box<[Ref]>,
+}
+
+/// How fmi2Get* reads a value reference.
+#[derive(Clone, Copy, PartialEq, Eq)]
+enum Read {
+    /// Not in the table.
+    Unknown,
+    /// A parameter or input: from the kit's [`Values`].
+    Known,
+    /// The independent variable: the instance's time.
+    Time,
+    /// An output, local or calculated parameter: from the model, outputs made current first.
+    Model,
+}
+
+/// Whether (and how) fmi2Set* may write a value reference.
+#[derive(Clone, Copy, PartialEq, Eq)]
+enum Write {
+    /// Not settable (output, local, calculated parameter, independent).
+    No,
+    /// An input.
+    Input,
+    /// A parameter that may be set after initialisation (tunable, and any other non-fixed).
+    Tunable,
+    /// A fixed parameter: not after initialisation.
+    Fixed,
+}
+
+/// The precomputed facts about one value reference (8 bytes; built once at instantiation).
+#[derive(Clone, Copy)]
+struct Ref {
+    ty: VarType,
+    read: Read,
+    write: Write,
+    /// Position in `M::VARIABLES` (for messages).
+    var: u32,
+}
+
+const UNKNOWN: Ref = Ref {
+    ty: VarType::Real,
+    read: Read::Unknown,
+    write: Write::No,
+    var: u32::MAX,
+};
+
+fn refs_of(vars: &[Variable]) -> Box<[Ref]> {
+    let len = vars.iter().map(|v| v.vr as usize + 1).max().unwrap_or(0);
+    let mut refs = vec![UNKNOWN; len];
+    // A duplicate value reference (refused by the table checks) resolves to the last entry.
+    for (i, v) in vars.iter().enumerate() {
+        refs[v.vr as usize] = Ref {
+            ty: v.ty,
+            read: match v.causality {
+                Causality::Parameter | Causality::Input => Read::Known,
+                Causality::Independent => Read::Time,
+                _ => Read::Model,
+            },
+            write: match (v.causality, v.variability) {
+                (Causality::Input, _) => Write::Input,
+                (Causality::Parameter, Variability::Fixed) => Write::Fixed,
+                (Causality::Parameter, _) => Write::Tunable,
+                _ => Write::No,
+            },
+            var: i as u32,
+        };
+    }
+    refs.into_boxed_slice()
+}
+
+/// One of the three FMI scalar types as fmi2Get*/fmi2Set* pass it (`C`) and as the kit
+/// stores it ([`Value`]).
+pub(crate) trait Scalar {
+    /// The table type.
+    const TY: VarType;
+    /// The C type of the arrays.
+    type C: Copy;
+    /// A stored known as `C` (a value of another type cannot be stored: see `set`).
+    fn from_value(v: Value) -> Self::C;
+    /// The model's value of `vr`.
+    fn from_model<M: Model>(m: &M, vr: u32) -> Option<Self::C>;
+    /// A `C` value as stored.
+    fn to_value(c: Self::C) -> Value;
+    /// fmi2SetReal refuses NaN and Inf.
+    fn finite(c: Self::C) -> bool;
+}
+
+/// fmi2Real.
+pub(crate) struct Real;
+/// fmi2Integer.
+pub(crate) struct Integer;
+/// fmi2Boolean.
+pub(crate) struct Boolean;
+
+impl Scalar for Real {
+    const TY: VarType = VarType::Real;
+    type C = f64;
+    #[inline]
+    fn from_value(v: Value) -> f64 {
+        if let Value::Real(x) = v { x } else { f64::NAN }
+    }
+    #[inline]
+    fn from_model<M: Model>(m: &M, vr: u32) -> Option<f64> {
+        m.get_real(vr)
+    }
+    #[inline]
+    fn to_value(c: f64) -> Value {
+        Value::Real(c)
+    }
+    #[inline]
+    fn finite(c: f64) -> bool {
+        c.is_finite()
+    }
+}
+
+impl Scalar for Integer {
+    const TY: VarType = VarType::Integer;
+    type C = i32;
+    #[inline]
+    fn from_value(v: Value) -> i32 {
+        if let Value::Integer(x) = v { x } else { 0 }
+    }
+    #[inline]
+    fn from_model<M: Model>(m: &M, vr: u32) -> Option<i32> {
+        m.get_integer(vr)
+    }
+    #[inline]
+    fn to_value(c: i32) -> Value {
+        Value::Integer(c)
+    }
+    #[inline]
+    fn finite(_: i32) -> bool {
+        true
+    }
+}
+
+impl Scalar for Boolean {
+    const TY: VarType = VarType::Boolean;
+    type C = sys::fmi2Boolean;
+    #[inline]
+    fn from_value(v: Value) -> sys::fmi2Boolean {
+        matches!(v, Value::Boolean(true)) as sys::fmi2Boolean
+    }
+    #[inline]
+    fn from_model<M: Model>(m: &M, vr: u32) -> Option<sys::fmi2Boolean> {
+        m.get_boolean(vr).map(|b| b as sys::fmi2Boolean)
+    }
+    /// Any non-zero value is true.
+    #[inline]
+    fn to_value(c: sys::fmi2Boolean) -> Value {
+        Value::Boolean(c != 0)
+    }
+    #[inline]
+    fn finite(_: sys::fmi2Boolean) -> bool {
+        true
+    }
+}
+
+/// Bit-for-bit equality (a changed sign of zero is a change).
+#[inline]
+fn same(a: Option<Value>, b: Value) -> bool {
+    match (a, b) {
+        (Some(Value::Real(x)), Value::Real(y)) => x.to_bits() == y.to_bits(),
+        (Some(Value::Integer(x)), Value::Integer(y)) => x == y,
+        (Some(Value::Boolean(x)), Value::Boolean(y)) => x == y,
+        _ => false,
+    }
 }
 
 impl<M: Model> Instance<M> {
     pub(crate) fn new(log: Logger, tag: u64) -> Self {
         let vars = M::VARIABLES;
-        let len = vars.iter().map(|v| v.vr as usize + 1).max().unwrap_or(0);
-        let mut index = vec![usize::MAX; len];
-        for (i, v) in vars.iter().enumerate() {
-            index[v.vr as usize] = i;
-        }
         Instance {
             log,
             state: State::Instantiated,
@@ -120,7 +281,7 @@ impl<M: Model> Instance<M> {
             values: Values::from_starts(vars),
             model: None,
             outputs_dirty: true,
-            index,
+            refs: refs_of(vars),
         }
     }
 
@@ -141,21 +302,29 @@ impl<M: Model> Instance<M> {
         self.fail(format!("{msg} (the instance is now in state error)"))
     }
 
-    fn lookup(&self, func: &str, vr: u32, ty: VarType) -> Result<&'static Variable, String> {
-        let var = self
-            .index
-            .get(vr as usize)
-            .and_then(|&i| M::VARIABLES.get(i))
-            .ok_or_else(|| format!("{func}: unknown value reference {vr}"))?;
-        if var.ty != ty {
-            return Err(format!(
-                "{func}: variable {} (vr {vr}) is of type {}, not {}",
-                var.name,
-                type_name(var.ty),
-                type_name(ty)
-            ));
-        }
-        Ok(var)
+    /// The facts about `vr` (`UNKNOWN` when it is not in the table).
+    #[inline]
+    fn entry(&self, vr: u32) -> Ref {
+        self.refs.get(vr as usize).copied().unwrap_or(UNKNOWN)
+    }
+
+    /// fmi2Error for a value reference that is unknown or of another type than `ty`.
+    #[cold]
+    #[inline(never)]
+    fn bad_ref(&self, func: &str, vr: u32, ty: VarType) -> Status {
+        let e = self.entry(vr);
+        let Some(var) = M::VARIABLES
+            .get(e.var as usize)
+            .filter(|_| e.read != Read::Unknown)
+        else {
+            return self.fail(format!("{func}: unknown value reference {vr}"));
+        };
+        self.fail(format!(
+            "{func}: variable {} (vr {vr}) is of type {}, not {}",
+            var.name,
+            type_name(var.ty),
+            type_name(ty)
+        ))
     }
 
     fn build_model(&mut self, func: &str) -> Result<(), String> {
@@ -191,133 +360,151 @@ impl<M: Model> Instance<M> {
         Ok(())
     }
 
-    fn read(&mut self, func: &str, var: &Variable) -> Result<Value, (String, bool)> {
-        match var.causality {
-            Causality::Parameter | Causality::Input => self
-                .values
-                .get(var.vr)
-                .ok_or_else(|| (format!("{func}: {} has no value", var.name), false)),
-            Causality::Independent => Ok(Value::Real(self.time)),
-            _ => {
-                self.refresh_outputs(func, var)?;
-                let m = self
-                    .model
-                    .as_ref()
-                    .ok_or_else(|| (format!("{func}: no model"), false))?;
-                let v = match var.ty {
-                    VarType::Real => m.get_real(var.vr).map(Value::Real),
-                    VarType::Integer => m.get_integer(var.vr).map(Value::Integer),
-                    VarType::Boolean => m.get_boolean(var.vr).map(Value::Boolean),
-                };
-                v.ok_or_else(|| {
-                    (
-                        format!(
-                            "{func}: the model gives no value for variable {} (vr {})",
-                            var.name, var.vr
-                        ),
-                        false,
-                    )
-                })
-            }
+    /// fmi2Error (or, for a failing `outputs`, state error) for a read of `vr` that found
+    /// no value; `refresh` says whether making the outputs current failed (with that error).
+    #[cold]
+    #[inline(never)]
+    fn read_failed(&mut self, func: &str, vr: u32, refresh: Option<(String, bool)>) -> Status {
+        let var = &M::VARIABLES[self.entry(vr).var as usize];
+        match refresh {
+            Some((e, true)) => self.model_failed(e),
+            Some((e, false)) => self.fail(e),
+            None if var.is_settable() => self.fail(format!("{func}: {} has no value", var.name)),
+            None if self.model.is_none() => self.fail(format!("{func}: no model")),
+            None => self.fail(format!(
+                "{func}: the model gives no value for variable {} (vr {})",
+                var.name, var.vr
+            )),
         }
     }
 
-    /// fmi2Get*: `put(i, value)` stores the i-th result.
-    pub(crate) fn get(
-        &mut self,
-        func: &str,
-        ty: VarType,
-        vrs: &[u32],
-        mut put: impl FnMut(usize, Value),
-    ) -> Status {
-        for (i, &vr) in vrs.iter().enumerate() {
-            let var = match self.lookup(func, vr, ty) {
-                Ok(v) => v,
-                Err(e) => return self.fail(e),
-            };
-            match self.read(func, var) {
-                Ok(v) => put(i, v),
-                Err((e, true)) => return self.model_failed(e),
-                Err((e, false)) => return self.fail(e),
+    /// fmi2Get*: the values of `vrs` into `out` (as long as `vrs`), in order; the first bad
+    /// value reference fails the call. The model's outputs are made current at most once per
+    /// call, before the first output is read.
+    #[inline]
+    pub(crate) fn get<T: Scalar>(&mut self, func: &str, vrs: &[u32], out: &mut [T::C]) -> Status {
+        let mut current = false;
+        for (o, &vr) in out.iter_mut().zip(vrs) {
+            let e = self.entry(vr);
+            if e.read == Read::Unknown || e.ty != T::TY {
+                return self.bad_ref(func, vr, T::TY);
             }
+            *o = match e.read {
+                Read::Known => match self.values.get(vr) {
+                    Some(v) => T::from_value(v),
+                    None => return self.read_failed(func, vr, None),
+                },
+                Read::Time => T::from_value(Value::Real(self.time)),
+                _ => {
+                    if !current {
+                        let var = &M::VARIABLES[e.var as usize];
+                        if let Err(err) = self.refresh_outputs(func, var) {
+                            return self.read_failed(func, vr, Some(err));
+                        }
+                        current = true;
+                    }
+                    match self.model.as_ref().and_then(|m| T::from_model(m, vr)) {
+                        Some(x) => x,
+                        None => return self.read_failed(func, vr, None),
+                    }
+                }
+            };
         }
         OK
     }
 
-    fn check_set(&self, func: &str, var: &Variable, v: Value) -> Result<(), String> {
+    /// fmi2Error for a value that `set` refuses (settability, fixed after initialisation,
+    /// finiteness), in the order `check_set` used to test them.
+    #[cold]
+    #[inline(never)]
+    fn bad_set(&self, func: &str, vr: u32, v: Value) -> Status {
+        let var = &M::VARIABLES[self.entry(vr).var as usize];
         if !var.is_settable() {
-            return Err(format!(
+            return self.fail(format!(
                 "{func}: variable {} (vr {}) is {} and cannot be set",
                 var.name,
                 var.vr,
                 causality_name(var.causality)
             ));
         }
-        if self.state == State::StepComplete
-            && var.causality == Causality::Parameter
-            && var.variability == Variability::Fixed
-        {
-            return Err(format!(
-                "{func}: variable {} (vr {}) is a fixed parameter and cannot be set after initialization (value {})",
-                var.name,
-                var.vr,
-                value_text(v)
-            ));
-        }
         if let Value::Real(x) = v
             && !x.is_finite()
+            && !(self.state == State::StepComplete && self.entry(vr).write == Write::Fixed)
         {
-            return Err(format!(
+            return self.fail(format!(
                 "{func}: variable {} (vr {}): value {} is not finite",
                 var.name,
                 var.vr,
                 g17(x)
             ));
         }
-        Ok(())
+        self.fail(format!(
+            "{func}: variable {} (vr {}) is a fixed parameter and cannot be set after initialization (value {})",
+            var.name,
+            var.vr,
+            value_text(v)
+        ))
     }
 
-    /// fmi2Set*: all values are checked before any is applied.
-    pub(crate) fn set(
-        &mut self,
-        func: &str,
-        ty: VarType,
-        vrs: &[u32],
-        value: impl Fn(usize) -> Value,
-    ) -> Status {
-        // Two passes over the (cheap) lookup instead of collecting the variables, so a call
-        // allocates nothing.
-        for (i, &vr) in vrs.iter().enumerate() {
-            let checked = self
-                .lookup(func, vr, ty)
-                .and_then(|var| self.check_set(func, var, value(i)));
-            if let Err(e) = checked {
-                return self.fail(e);
+    /// fmi2Set*: all values are checked before any is applied. In step-complete mode, an
+    /// input set to the value it has (bit for bit) leaves the outputs current.
+    #[inline]
+    pub(crate) fn set<T: Scalar>(&mut self, func: &str, vrs: &[u32], vals: &[T::C]) -> Status {
+        let mut inputs_only = true;
+        for (&vr, &x) in vrs.iter().zip(vals) {
+            let e = self.entry(vr);
+            if e.read == Read::Unknown || e.ty != T::TY {
+                return self.bad_ref(func, vr, T::TY);
+            }
+            let ok = match e.write {
+                Write::Input => true,
+                Write::Tunable => {
+                    inputs_only = false;
+                    true
+                }
+                Write::Fixed => {
+                    inputs_only = false;
+                    self.state != State::StepComplete
+                }
+                Write::No => false,
+            };
+            if !ok || !T::finite(x) {
+                return self.bad_set(func, vr, T::to_value(x));
             }
         }
-        for (i, &vr) in vrs.iter().enumerate() {
-            let var = match self.lookup(func, vr, ty) {
-                Ok(var) => var,
-                Err(e) => return self.fail(e),
-            };
-            let old = self.values.get(var.vr);
-            self.values.set(var.vr, value(i));
+        if inputs_only && self.state == State::StepComplete {
+            for (&vr, &x) in vrs.iter().zip(vals) {
+                let v = T::to_value(x);
+                if let Some(slot) = self.values.slot_mut(vr)
+                    && !same(*slot, v)
+                {
+                    *slot = Some(v);
+                    self.outputs_dirty = true;
+                }
+            }
+            return OK;
+        }
+        for (&vr, &x) in vrs.iter().zip(vals) {
+            let e = self.entry(vr);
+            let v = T::to_value(x);
+            let old = self.values.get(vr);
+            self.values.set(vr, v);
             self.outputs_dirty = true;
             match self.state {
                 // Knowns changed: a model built early for reading outputs is stale.
                 State::InitializationMode => self.model = None,
-                State::StepComplete if var.causality == Causality::Parameter => {
+                State::StepComplete if e.write != Write::Input => {
                     let Some(m) = self.model.as_mut() else {
                         continue;
                     };
-                    if let Err(e) = m.tune(&self.values, var.vr) {
+                    if let Err(err) = m.tune(&self.values, vr) {
                         if let Some(old) = old {
-                            self.values.set(var.vr, old);
+                            self.values.set(vr, old);
                         }
+                        let name = M::VARIABLES[e.var as usize].name;
                         return self.fail(format!(
-                            "{func}: variable {} rejected value {}: {e}",
-                            var.name,
-                            value_text(value(i))
+                            "{func}: variable {name} rejected value {}: {err}",
+                            value_text(v)
                         ));
                     }
                 }
@@ -383,13 +570,17 @@ impl<M: Model> Instance<M> {
 
     pub(crate) fn do_step(&mut self, t: f64, h: f64) -> Status {
         let f = "fmi2DoStep";
-        if !(h > 0.0 && h.is_finite()) {
+        // `h > 0 && h.is_finite()` in two comparisons (NaN fails both).
+        if !(h > 0.0 && h <= f64::MAX) {
             return self.fail(format!(
                 "{f}: communication step size must be > 0 and finite, but was {}",
                 g17(h)
             ));
         }
-        if !t.is_finite() || (t - self.time).abs() > TIME_TOLERANCE * (1.0 + self.time.abs()) {
+        // NaN fails the comparison, and an infinite t differs from the finite time by more
+        // than the tolerance: `!t.is_finite() || |t - time| > tol` in one test.
+        let on_time = (t - self.time).abs() <= TIME_TOLERANCE * (1.0 + self.time.abs());
+        if !on_time {
             return self.fail(format!(
                 "{f}: communication point {} is not the current time {} of the FMU",
                 g17(t),

@@ -56,14 +56,22 @@ impl Values {
     }
 
     /// The value stored for `vr`, if it is a known.
+    #[inline]
     pub fn get(&self, vr: u32) -> Option<Value> {
         self.slots.get(vr as usize).copied().flatten()
     }
 
+    #[inline]
     pub(crate) fn set(&mut self, vr: u32, v: Value) {
         if let Some(slot) = self.slots.get_mut(vr as usize) {
             *slot = Some(v);
         }
+    }
+
+    /// The slot of `vr` (`None` beyond the table).
+    #[inline]
+    pub(crate) fn slot_mut(&mut self, vr: u32) -> Option<&mut Option<Value>> {
+        self.slots.get_mut(vr as usize)
     }
 
     pub(crate) fn slots(&self) -> &[Option<Value>] {
@@ -74,6 +82,8 @@ impl Values {
         Values { slots }
     }
 
+    #[cold]
+    #[inline(never)]
     fn wrong(&self, vr: u32, ty: VarType) -> ! {
         // A model bug (a value reference constant that does not match the table); the kit
         // turns the panic into fmi2Fatal with this message.
@@ -81,6 +91,7 @@ impl Values {
     }
 
     /// Real parameter or input `vr`. Panics (-> fmi2Fatal) if the table has no such known.
+    #[inline]
     pub fn real(&self, vr: u32) -> f64 {
         match self.get(vr) {
             Some(Value::Real(x)) => x,
@@ -89,6 +100,7 @@ impl Values {
     }
 
     /// Integer parameter or input `vr`.
+    #[inline]
     pub fn integer(&self, vr: u32) -> i32 {
         match self.get(vr) {
             Some(Value::Integer(x)) => x,
@@ -97,6 +109,7 @@ impl Values {
     }
 
     /// Boolean parameter or input `vr`.
+    #[inline]
     pub fn boolean(&self, vr: u32) -> bool {
         match self.get(vr) {
             Some(Value::Boolean(x)) => x,

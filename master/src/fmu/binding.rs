@@ -73,7 +73,8 @@ pub struct Library {
     fns: Fns,
     binding: ManuallyDrop<sys::Fmi2Binding>,
     /// Set when an instance returned fmi2Fatal: nothing is called any more, nothing unloaded.
-    poisoned: AtomicBool,
+    /// Shared with every instance, so the check before each call is one load.
+    poisoned: Arc<AtomicBool>,
 }
 
 impl Library {
@@ -91,7 +92,7 @@ impl Library {
         Ok(Self {
             fns,
             binding: ManuallyDrop::new(binding),
-            poisoned: AtomicBool::new(false),
+            poisoned: Arc::new(AtomicBool::new(false)),
         })
     }
 }
@@ -245,6 +246,8 @@ pub struct FmuUnit {
     time: f64,
     warnings: u32,
     name: String,
+    /// The library's `poisoned` flag.
+    poisoned: Arc<AtomicBool>,
     // Boxed and raw: the FMU keeps these pointers until fmi2FreeInstance (leaked after Fatal).
     env: *mut Env,
     callbacks: *mut sys::fmi2CallbackFunctions,
@@ -322,6 +325,7 @@ impl FmuUnit {
             time: 0.0,
             warnings: 0,
             name: component.to_string(),
+            poisoned: Arc::clone(&lib.poisoned),
             env,
             callbacks,
             _strings: [name, guid, uri],
@@ -339,12 +343,12 @@ impl FmuUnit {
         &self.fmu
     }
 
+    #[inline]
     fn poisoned(&self) -> bool {
-        self.fmu
-            .library()
-            .is_some_and(|l| l.poisoned.load(Ordering::Relaxed))
+        self.poisoned.load(Ordering::Relaxed)
     }
 
+    #[cold]
     fn error(&self, function: &'static str, status: Status, message: String) -> UnitError {
         UnitError {
             component: self.name.clone(),
@@ -367,29 +371,50 @@ impl FmuUnit {
         let env = self.env();
         env.call_start
             .store(env.count.load(Ordering::Relaxed), Ordering::Relaxed);
-        if self.phase == Phase::Fatal || self.poisoned() {
-            self.phase = Phase::Fatal;
-            return Err(self.error(
-                function,
-                Status::Fatal,
-                "not called: this FMU returned fmi2Fatal earlier".into(),
-            ));
-        }
-        if self.phase == Phase::Failed {
-            return Err(self.error(
-                function,
-                Status::Error,
-                "not called: this instance returned fmi2Error earlier".into(),
-            ));
+        if matches!(self.phase, Phase::Failed | Phase::Fatal) || self.poisoned() {
+            return Err(self.refused(function));
         }
         Ok(())
     }
 
-    /// Maps a returned status (the policy in the module doc).
+    /// Why `usable` refuses a call.
+    #[cold]
+    #[inline(never)]
+    fn refused(&mut self, function: &'static str) -> UnitError {
+        if self.phase == Phase::Fatal || self.poisoned() {
+            self.phase = Phase::Fatal;
+            return self.error(
+                function,
+                Status::Fatal,
+                "not called: this FMU returned fmi2Fatal earlier".into(),
+            );
+        }
+        self.error(
+            function,
+            Status::Error,
+            "not called: this instance returned fmi2Error earlier".into(),
+        )
+    }
+
+    /// Maps a returned status (the policy in the module doc): the one check per call.
     #[inline]
     fn check(&mut self, function: &'static str, status: sys::fmi2Status) -> Result<(), UnitError> {
+        if status == sys::fmi2Status_fmi2OK {
+            Ok(())
+        } else {
+            self.check_not_ok(function, status)
+        }
+    }
+
+    /// [`Self::check`] for every status but fmi2OK.
+    #[cold]
+    #[inline(never)]
+    fn check_not_ok(
+        &mut self,
+        function: &'static str,
+        status: sys::fmi2Status,
+    ) -> Result<(), UnitError> {
         match status {
-            sys::fmi2Status_fmi2OK => Ok(()),
             sys::fmi2Status_fmi2Warning => {
                 // The FMU's own warning line was printed by the logger; say something only
                 // when it logged nothing, and not endlessly.
@@ -418,9 +443,7 @@ impl FmuUnit {
                 match st {
                     Status::Fatal => {
                         self.phase = Phase::Fatal;
-                        if let Some(l) = self.fmu.library() {
-                            l.poisoned.store(true, Ordering::Relaxed);
-                        }
+                        self.poisoned.store(true, Ordering::Relaxed);
                     }
                     Status::Error | Status::Import => self.phase = Phase::Failed,
                     _ => {}
@@ -455,16 +478,23 @@ impl FmuUnit {
         }
     }
 
+    #[inline]
     fn lengths(&self, function: &'static str, a: usize, b: usize) -> Result<(), UnitError> {
         if a == b {
             Ok(())
         } else {
-            Err(self.error(
-                function,
-                Status::Import,
-                format!("{a} value references but {b} values (a bug in the caller)"),
-            ))
+            Err(self.mismatch(function, a, b))
         }
+    }
+
+    #[cold]
+    #[inline(never)]
+    fn mismatch(&self, function: &'static str, a: usize, b: usize) -> UnitError {
+        self.error(
+            function,
+            Status::Import,
+            format!("{a} value references but {b} values (a bug in the caller)"),
+        )
     }
 
     /// fmi2SetString (parameters before initialisation; allocates).
@@ -575,7 +605,7 @@ impl Unit for FmuUnit {
             let s =
                 unsafe { (self.fns.fmi2GetBoolean)(self.c, v.as_ptr(), v.len(), buf.as_mut_ptr()) };
             self.check(F, s)?;
-            for (o, b) in o.iter_mut().zip(buf) {
+            for (o, &b) in o.iter_mut().zip(&buf) {
                 *o = b != 0;
             }
         }
