@@ -316,6 +316,21 @@ impl<'s> Runner<'s> {
             };
         }
         // Step 1, port by port: each visit sets its connected inputs, then reads its outputs.
+        // Step 1 reads only outputs someone uses (a connection's source or a recorded signal):
+        // an output nobody reads costs the FMU its computation (e.g. the plant's kappa).
+        let mut used: Vec<Vec<bool>> = system
+            .components
+            .iter()
+            .map(|c| vec![false; c.outputs.len()])
+            .collect();
+        for conn in &system.connections {
+            used[conn.from.0][conn.from.1] = true;
+        }
+        for sig in signals {
+            if let Source::Output(o) = sig.source {
+                used[sig.component][o] = true;
+            }
+        }
         let visits = schedule
             .visits
             .iter()
@@ -342,7 +357,7 @@ impl<'s> Runner<'s> {
                         VarType::String => {}
                     }
                 }
-                for &o in &v.outputs {
+                for &o in v.outputs.iter().filter(|&&o| used[v.component][o]) {
                     let port = &comp.outputs[o];
                     let slot = out_slot[v.component][o];
                     match port.ty {
