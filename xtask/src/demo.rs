@@ -246,7 +246,7 @@ fn header(o: &Outcome) -> String {
     let sim = o.run.stop_s;
     let wall = o.wall.as_secs_f64();
     format!(
-        "{} ({} s simulated in {:.3} s wall, real-time factor {:.1}; {} samples in {})\n",
+        "{} ({} s simulated in {:.3} s wall for the whole mrsim process (unzip, load, run, CSV, PNG), {:.1}x real time; {} samples in {})\n",
         o.run.system,
         o.run.stop,
         wall,
