@@ -1,7 +1,7 @@
 //! Delta dynamics: inverse dynamics by Lagrange multipliers, mass matrix, forward dynamics,
 //! RK4 step and energy (physics.md §3).
 
-use super::geometry::{Delta, DeltaError, Trig, check_finite};
+use super::geometry::{Delta, DeltaError, SINGULAR_TOLERANCE, Trig, check_finite};
 use super::kinematics::Jacobian;
 use nalgebra::{Matrix3, Vector3};
 
@@ -27,6 +27,20 @@ pub struct InverseDynamics {
     pub ddtheta: Vector3<f64>,
     /// Lagrange multipliers λ = ½ N⁻ᵀ [m_eq (P̈_d + g e_z) − F] (N/m).
     pub lambda: Vector3<f64>,
+}
+
+#[inline]
+fn dot(x: &[f64; 3], y: &[f64; 3]) -> f64 {
+    x[0] * y[0] + x[1] * y[1] + x[2] * y[2]
+}
+
+#[inline]
+fn cross(x: &[f64; 3], y: &[f64; 3]) -> [f64; 3] {
+    [
+        x[1] * y[2] - x[2] * y[1],
+        x[2] * y[0] - x[0] * y[2],
+        x[0] * y[1] - x[1] * y[0],
+    ]
 }
 
 /// Desired joint motion and Jacobian for a desired Cartesian motion (physics.md §3.3 steps 1–2).
@@ -148,22 +162,161 @@ impl Delta {
         // per-call helpers, so the same numbers).
         let trig = Trig::new(theta);
         let position = self.fk_trig(theta, &trig)?;
-        let jacobian = self.jacobian_trig(theta, &position, &trig)?;
-        let velocity = jacobian.j * dtheta;
-        let accel_term = self.accel_term_trig(&jacobian, &trig, dtheta, &velocity);
+        self.forward_dynamics_core(theta, &position, &trig, dtheta, tau, force)
+    }
+
+    /// The body of [`Delta::forward_dynamics`] once P = FK(θ) is known, physics.md §3.4, on
+    /// plain `[f64; 3]` arithmetic: the same N, s, J = −N⁻¹S, a_c = −N⁻¹γ, G and
+    /// M = I_a 𝟙 + m_eq JᵀJ as [`Delta::jacobian`], [`Delta::accel_term`] and
+    /// [`Delta::mass_matrix`] (equal to round-off), without the intermediate matrices:
+    /// N⁻¹ by cofactors, JᵀJ and Jᵀf formed directly, M solved by a closed-form LDLᵀ.
+    ///
+    /// The same checks and error variants as the general path, in the same order: the pose
+    /// residual |Γ_i| / b² ≤ [`super::POSE_TOLERANCE`] (P comes from FK of the same θ, so it
+    /// holds by construction, but it stays as a guard), |det N| / b³ and |s_i| / (a b) against
+    /// [`super::SINGULAR_TOLERANCE`], and a positive pivot for every step of the factorisation
+    /// of M (as the Cholesky of nalgebra requires).
+    #[inline]
+    fn forward_dynamics_core(
+        &self,
+        theta: &Vector3<f64>,
+        position: &Vector3<f64>,
+        trig: &Trig,
+        dtheta: &Vector3<f64>,
+        tau: &Vector3<f64>,
+        force: &Vector3<f64>,
+    ) -> Result<Vector3<f64>, DeltaError> {
+        check_finite("platform position P", position)?;
         let p = self.params();
-        let g = |c: f64| self.elbow_mass() * p.gravity * p.arm_length * c;
-        let gravity = Vector3::new(g(trig.cos[0]), g(trig.cos[1]), g(trig.cos[2]));
-        let rhs = tau + gravity
-            - dtheta * self.params().viscous_friction
-            - jacobian.j.transpose() * self.platform_force(&accel_term, force);
-        let cholesky =
-            self.mass_matrix_of(&jacobian)
-                .cholesky()
-                .ok_or(DeltaError::MassMatrixNotPositive {
+        let (a, b, h) = (p.arm_length, p.forearm_length, p.platform_radius);
+        let base = p.base_radius;
+        let radial = self.radial_directions();
+        let pos = [position.x, position.y, position.z];
+        let (c, sn) = (trig.cos, trig.sin);
+        // Forearms n_i = P + h u_i − B_i, B_i = (H + a cos θ_i) u_i − a sin θ_i e_z (§2.2).
+        let mut n = [[0.0f64; 3]; 3];
+        let mut s = [0.0f64; 3];
+        let b2 = b * b;
+        for i in 0..3 {
+            let u = radial[i];
+            let along = base + a * c[i];
+            let elbow = [u.x * along, u.y * along, -(a * sn[i])];
+            let ni = [
+                pos[0] + u.x * h - elbow[0],
+                pos[1] + u.y * h - elbow[1],
+                pos[2] - elbow[2],
+            ];
+            let r = dot(&ni, &ni) - b * b;
+            if r.abs() / b2 > super::POSE_TOLERANCE {
+                return Err(DeltaError::InconsistentPose {
                     theta: (*theta).into(),
-                })?;
-        Ok(cholesky.solve(&rhs))
+                    position: (*position).into(),
+                    limb: i + 1,
+                    residual: r / b2,
+                });
+            }
+            // s_i = −n_i·∂B_i/∂θ_i with ∂B_i/∂θ_i = −a (sin θ_i u_i + cos θ_i e_z) (§2.5).
+            s[i] = a * (sn[i] * (ni[0] * u.x + ni[1] * u.y) + c[i] * ni[2]);
+            n[i] = ni;
+        }
+        // N⁻¹ by cofactors; det N checked as in `jacobian_of`.
+        let cof = [
+            cross(&n[1], &n[2]),
+            cross(&n[2], &n[0]),
+            cross(&n[0], &n[1]),
+        ];
+        let det = dot(&n[0], &cof[0]);
+        let normalized_det = det / (b * b * b);
+        if det == 0.0 || normalized_det.is_nan() || normalized_det.abs() < SINGULAR_TOLERANCE {
+            return Err(DeltaError::DirectSingular {
+                theta: (*theta).into(),
+                normalized_det,
+            });
+        }
+        if let Some(i) = s
+            .iter()
+            .position(|si| si.abs() / (a * b) < SINGULAR_TOLERANCE)
+        {
+            return Err(DeltaError::InverseSingular {
+                theta: (*theta).into(),
+                limb: i + 1,
+                normalized: s[i] / (a * b),
+            });
+        }
+        let inv_det = 1.0 / det;
+        // (N⁻¹)_{rc} = cof[c][r] / det; J_{rc} = −(N⁻¹)_{rc} s_c.
+        let n_inv = |r: usize, col: usize| cof[col][r] * inv_det;
+        let mut j = [[0.0f64; 3]; 3];
+        for (r, row) in j.iter_mut().enumerate() {
+            for (col, entry) in row.iter_mut().enumerate() {
+                *entry = -(n_inv(r, col) * s[col]);
+            }
+        }
+        let dq = [dtheta.x, dtheta.y, dtheta.z];
+        let velocity = [dot(&j[0], &dq), dot(&j[1], &dq), dot(&j[2], &dq)];
+        // γ_i = |Ṗ − θ̇_i ∂B_i/∂θ_i|² − θ̇_i² n_i·∂²B_i/∂θ_i² (§2.5).
+        let mut gamma = [0.0f64; 3];
+        for i in 0..3 {
+            let u = radial[i];
+            let tangent = [-(u.x * sn[i]) * a, -(u.y * sn[i]) * a, -c[i] * a];
+            let curvature = [-(u.x * c[i]) * a, -(u.y * c[i]) * a, sn[i] * a];
+            let rate = [
+                velocity[0] - tangent[0] * dq[i],
+                velocity[1] - tangent[1] * dq[i],
+                velocity[2] - tangent[2] * dq[i],
+            ];
+            gamma[i] = dot(&rate, &rate) - dq[i] * dq[i] * dot(&n[i], &curvature);
+        }
+        // f = m_eq (a_c + g e_z) − F with a_c = −N⁻¹γ (§3.2 eq. (50)).
+        let m_eq = self.translating_mass();
+        let mut f = [0.0f64; 3];
+        for (r, fr) in f.iter_mut().enumerate() {
+            let ac = -(n_inv(r, 0) * gamma[0] + n_inv(r, 1) * gamma[1] + n_inv(r, 2) * gamma[2]);
+            let gz = if r == 2 { p.gravity } else { 0.0 };
+            *fr = (ac + gz) * m_eq - force[r];
+        }
+        let g_coef = self.elbow_mass() * p.gravity * p.arm_length;
+        let mut rhs = [0.0f64; 3];
+        for (k, rk) in rhs.iter_mut().enumerate() {
+            let jt_f = j[0][k] * f[0] + j[1][k] * f[1] + j[2][k] * f[2];
+            *rk = tau[k] + g_coef * c[k] - dq[k] * p.viscous_friction - jt_f;
+        }
+        // M = I_a 𝟙 + m_eq JᵀJ (symmetric; lower triangle used).
+        let ia = self.arm_inertia();
+        let jtj = |x: usize, y: usize| j[0][x] * j[0][y] + j[1][x] * j[1][y] + j[2][x] * j[2][y];
+        let m00 = ia + m_eq * jtj(0, 0);
+        let m10 = m_eq * jtj(1, 0);
+        let m11 = ia + m_eq * jtj(1, 1);
+        let m20 = m_eq * jtj(2, 0);
+        let m21 = m_eq * jtj(2, 1);
+        let m22 = ia + m_eq * jtj(2, 2);
+        // LDLᵀ: every pivot must be > 0 (M positive definite), as for the Cholesky factor.
+        let not_positive = || DeltaError::MassMatrixNotPositive {
+            theta: (*theta).into(),
+        };
+        let d0 = m00;
+        if d0.is_nan() || d0 <= 0.0 {
+            return Err(not_positive());
+        }
+        let l10 = m10 / d0;
+        let l20 = m20 / d0;
+        let d1 = m11 - l10 * m10;
+        if d1.is_nan() || d1 <= 0.0 {
+            return Err(not_positive());
+        }
+        let l21 = (m21 - l20 * m10) / d1;
+        let d2 = m22 - l20 * m20 - l21 * l21 * d1;
+        if d2.is_nan() || d2 <= 0.0 {
+            return Err(not_positive());
+        }
+        // L y = rhs, D z = y, Lᵀ x = z.
+        let y0 = rhs[0];
+        let y1 = rhs[1] - l10 * y0;
+        let y2 = rhs[2] - l20 * y0 - l21 * y1;
+        let x2 = y2 / d2;
+        let x1 = y1 / d1 - l21 * x2;
+        let x0 = y0 / d0 - l10 * x1 - l20 * x2;
+        Ok(Vector3::new(x0, x1, x2))
     }
 
     /// One classical RK4 step of x = (θ, θ̇) over h seconds with τ and F held (physics.md §3.4).
