@@ -72,9 +72,12 @@ impl Delta {
         check_finite("inverse dynamics velocity dP_d", velocity)?;
         check_finite("inverse dynamics acceleration ddP_d", acceleration)?;
         let theta = self.ik(position)?;
-        let jacobian = self.jacobian(&theta, position)?;
+        // One sin/cos per joint, shared by the Jacobian and a_c (the values `jacobian` and
+        // `accel_term` compute themselves, so the same numbers), physics.md §3.3.
+        let trig = Trig::new(&theta);
+        let jacobian = self.jacobian_trig(&theta, position, &trig)?;
         let dtheta = jacobian.j_inv * velocity;
-        let accel_term = self.accel_term(&jacobian, &dtheta, velocity);
+        let accel_term = self.accel_term_trig(&jacobian, &trig, &dtheta, velocity);
         let ddtheta = jacobian.j_inv * (acceleration - accel_term);
         Ok(JointMotion {
             jacobian,
@@ -433,6 +436,77 @@ mod tests {
         println!("T-D1: |ID(FD(tau)) - tau| = {error:e} N·m (ref 3.6e-15)");
         assert!(error < 1e-12);
         assert!((id.dtheta - dtheta).amax() < 1e-12);
+        Ok(())
+    }
+
+    /// The general nalgebra path of physics.md §3.4 (public `fk`, `jacobian`, `accel_term`,
+    /// `mass_matrix`, Cholesky): the reference of the fast `forward_dynamics_core`.
+    fn forward_dynamics_reference(
+        delta: &Delta,
+        theta: &Vector3<f64>,
+        dtheta: &Vector3<f64>,
+        tau: &Vector3<f64>,
+        force: &Vector3<f64>,
+    ) -> Result<Vector3<f64>, DeltaError> {
+        let position = delta.fk(theta)?;
+        let jacobian = delta.jacobian(theta, &position)?;
+        let velocity = jacobian.j * dtheta;
+        let accel_term = delta.accel_term(&jacobian, dtheta, &velocity);
+        let rhs = tau + delta.gravity_torque(theta)
+            - dtheta * delta.params().viscous_friction
+            - jacobian.j.transpose() * delta.platform_force(&accel_term, force);
+        let mass = delta.mass_matrix(theta)?;
+        let cholesky = mass.cholesky().ok_or(DeltaError::MassMatrixNotPositive {
+            theta: (*theta).into(),
+        })?;
+        Ok(cholesky.solve(&rhs))
+    }
+
+    #[test]
+    fn fast_forward_dynamics_matches_the_general_path() -> Result<(), DeltaError> {
+        let delta = DeltaParams {
+            viscous_friction: 0.02,
+            ..DeltaParams::default()
+        }
+        .validate()?;
+        let mut worst = 0.0f64;
+        for (k, p) in [
+            Vector3::new(0.0, 0.0, -0.7),
+            Vector3::new(0.05, -0.08, -0.7),
+            Vector3::new(-0.15, 0.1, -0.6),
+            Vector3::new(0.2, 0.15, -0.9),
+            Vector3::new(-0.1, -0.2, -1.0),
+        ]
+        .iter()
+        .enumerate()
+        {
+            let theta = delta.ik(p)?;
+            let x = k as f64;
+            let dtheta = Vector3::new(1.0 - x, -2.0 + 0.5 * x, 0.5 * x);
+            let tau = Vector3::new(3.0, -1.0 + x, 2.0 - x);
+            let force = Vector3::new(1.0, 0.5 * x, -2.0);
+            let fast = delta.forward_dynamics(&theta, &dtheta, &tau, &force)?;
+            let reference = forward_dynamics_reference(&delta, &theta, &dtheta, &tau, &force)?;
+            worst = worst.max((fast - reference).amax() / reference.amax().max(1.0));
+        }
+        println!("fast vs general forward dynamics: {worst:e} (relative)");
+        assert!(worst < 1e-12);
+        let bad = delta.forward_dynamics(
+            &Vector3::new(f64::NAN, 0.0, 0.0),
+            &Vector3::zeros(),
+            &Vector3::zeros(),
+            &Vector3::zeros(),
+        );
+        assert!(
+            matches!(
+                bad,
+                Err(DeltaError::NonFinite {
+                    what: "fk joint angles theta",
+                    ..
+                })
+            ),
+            "{bad:?}"
+        );
         Ok(())
     }
 

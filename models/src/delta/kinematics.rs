@@ -177,29 +177,54 @@ impl Delta {
         trig: &Trig,
     ) -> Result<Vector3<f64>, DeltaError> {
         check_finite("fk joint angles theta", theta)?;
-        let h = self.params().platform_radius;
-        let b = self.params().forearm_length;
-        // Sphere centres Q_i = B_i − h u_i, radius b.
-        let centre =
-            |i: usize| self.elbow_cs(i, trig.cos[i], trig.sin[i]) - self.radial_directions()[i] * h;
-        let centres = [centre(0), centre(1), centre(2)];
-        let a1 = (centres[1] - centres[0]) * 2.0;
-        let a2 = (centres[2] - centres[0]) * 2.0;
-        let c1 = centres[1].norm_squared() - centres[0].norm_squared();
-        let c2 = centres[2].norm_squared() - centres[0].norm_squared();
-        let d = a1.cross(&a2);
-        let d2 = d.norm_squared();
+        let p = self.params();
+        let (a, h, b) = (p.arm_length, p.platform_radius, p.forearm_length);
+        let base = p.base_radius;
+        // Sphere centres Q_i = B_i − h u_i, radius b, on plain arrays (the same operations
+        // as the vector form, physics.md §2.4, §3.4).
+        let centre = |i: usize| {
+            let u = self.radial_directions()[i];
+            let along = base + trig.cos[i] * a;
+            [
+                u.x * along - u.x * h,
+                u.y * along - u.y * h,
+                -(a * trig.sin[i]),
+            ]
+        };
+        let [q0, q1, q2] = [centre(0), centre(1), centre(2)];
+        let sub = |x: &[f64; 3], y: &[f64; 3]| [x[0] - y[0], x[1] - y[1], x[2] - y[2]];
+        let dot = |x: &[f64; 3], y: &[f64; 3]| x[0] * y[0] + x[1] * y[1] + x[2] * y[2];
+        let cross = |x: &[f64; 3], y: &[f64; 3]| {
+            [
+                x[1] * y[2] - x[2] * y[1],
+                x[2] * y[0] - x[0] * y[2],
+                x[0] * y[1] - x[1] * y[0],
+            ]
+        };
+        let twice = |x: [f64; 3]| [x[0] * 2.0, x[1] * 2.0, x[2] * 2.0];
+        let a1 = twice(sub(&q1, &q0));
+        let a2 = twice(sub(&q2, &q0));
+        let n0 = dot(&q0, &q0);
+        let c1 = dot(&q1, &q1) - n0;
+        let c2 = dot(&q2, &q2) - n0;
+        let d = cross(&a1, &a2);
+        let d2 = dot(&d, &d);
         if d2 < 1e-18 {
             return Err(DeltaError::DegenerateSpheres {
                 theta: (*theta).into(),
                 line_norm_sq: d2,
             });
         }
-        let x0 = (a2.cross(&d) * c1 + d.cross(&a1) * c2) / d2;
-        let offset = x0 - centres[0];
+        let (e1, e2) = (cross(&a2, &d), cross(&d, &a1));
+        let x0 = [
+            (e1[0] * c1 + e2[0] * c2) / d2,
+            (e1[1] * c1 + e2[1] * c2) / d2,
+            (e1[2] * c1 + e2[2] * c2) / d2,
+        ];
+        let offset = sub(&x0, &q0);
         // |d|² t² + 2 d·offset t + |offset|² − b² = 0, with half-coefficient β = d·offset.
-        let beta = d.dot(&offset);
-        let discriminant = beta * beta - d2 * (offset.norm_squared() - b * b);
+        let beta = dot(&d, &offset);
+        let discriminant = beta * beta - d2 * (dot(&offset, &offset) - b * b);
         if discriminant < 0.0 {
             return Err(DeltaError::NoAssembly {
                 theta: (*theta).into(),
@@ -209,12 +234,17 @@ impl Delta {
         let root = discriminant.sqrt();
         let t_plus = (-beta + root) / d2;
         let t_minus = (-beta - root) / d2;
-        let (p_plus, p_minus) = (x0 + d * t_plus, x0 + d * t_minus);
-        Ok(if p_plus.z < p_minus.z {
-            p_plus
+        // The lower assembly mode: the smaller z of x0 + d t.
+        let t = if x0[2] + d[2] * t_plus < x0[2] + d[2] * t_minus {
+            t_plus
         } else {
-            p_minus
-        })
+            t_minus
+        };
+        Ok(Vector3::new(
+            x0[0] + d[0] * t,
+            x0[1] + d[1] * t,
+            x0[2] + d[2] * t,
+        ))
     }
 
     /// N (rows n_iᵀ) and the diagonal of S at a pose, without any regularity check
