@@ -50,6 +50,15 @@ struct JointMotion {
     ddtheta: Vector3<f64>,
 }
 
+/// What [`Delta::jacobian_arrays`] returns: forearms n_i, the cofactors of N (row i = the
+/// cofactor column i, so (N⁻¹)_{rc} = cof[c][r] / det N), 1/det N and J.
+struct ArrayJacobian {
+    n: [[f64; 3]; 3],
+    cof: [[f64; 3]; 3],
+    inv_det: f64,
+    j: [[f64; 3]; 3],
+}
+
 impl Delta {
     /// Generalised gravity force G_i(θ) = m_elbow g a cos θ_i (N·m), physics.md §3.1.
     pub fn gravity_torque(&self, theta: &Vector3<f64>) -> Vector3<f64> {
@@ -168,27 +177,16 @@ impl Delta {
         self.forward_dynamics_core(theta, &position, &trig, dtheta, tau, force)
     }
 
-    /// The body of [`Delta::forward_dynamics`] once P = FK(θ) is known, physics.md §3.4, on
-    /// plain `[f64; 3]` arithmetic: the same N, s, J = −N⁻¹S, a_c = −N⁻¹γ, G and
-    /// M = I_a 𝟙 + m_eq JᵀJ as [`Delta::jacobian`], [`Delta::accel_term`] and
-    /// [`Delta::mass_matrix`] (equal to round-off), without the intermediate matrices:
-    /// N⁻¹ by cofactors, JᵀJ and Jᵀf formed directly, M solved by a closed-form LDLᵀ.
-    ///
-    /// The same checks and error variants as the general path, in the same order: the pose
-    /// residual |Γ_i| / b² ≤ [`super::POSE_TOLERANCE`] (P comes from FK of the same θ, so it
-    /// holds by construction, but it stays as a guard), |det N| / b³ and |s_i| / (a b) against
-    /// [`super::SINGULAR_TOLERANCE`], and a positive pivot for every step of the factorisation
-    /// of M (as the Cholesky of nalgebra requires).
+    /// N, s, N⁻¹ (as cofactors and 1/det N) and J = −N⁻¹S on plain arrays (physics.md §2.5),
+    /// with the checks of `jacobian`: the pose residual |Γ_i| / b² ≤ [`super::POSE_TOLERANCE`],
+    /// |det N| / b³ and |s_i| / (a b) against [`super::SINGULAR_TOLERANCE`].
     #[inline]
-    fn forward_dynamics_core(
+    fn jacobian_arrays(
         &self,
         theta: &Vector3<f64>,
         position: &Vector3<f64>,
         trig: &Trig,
-        dtheta: &Vector3<f64>,
-        tau: &Vector3<f64>,
-        force: &Vector3<f64>,
-    ) -> Result<Vector3<f64>, DeltaError> {
+    ) -> Result<ArrayJacobian, DeltaError> {
         check_finite("platform position P", position)?;
         let p = self.params();
         let (a, b, h) = (p.arm_length, p.forearm_length, p.platform_radius);
@@ -255,6 +253,36 @@ impl Delta {
                 *entry = -(n_inv(r, col) * s[col]);
             }
         }
+        Ok(ArrayJacobian { n, cof, inv_det, j })
+    }
+
+    /// The body of [`Delta::forward_dynamics`] once P = FK(θ) is known, physics.md §3.4, on
+    /// plain `[f64; 3]` arithmetic: the same N, s, J = −N⁻¹S, a_c = −N⁻¹γ, G and
+    /// M = I_a 𝟙 + m_eq JᵀJ as [`Delta::jacobian`], [`Delta::accel_term`] and
+    /// [`Delta::mass_matrix`] (equal to round-off), without the intermediate matrices:
+    /// N⁻¹ by cofactors, JᵀJ and Jᵀf formed directly, M solved by a closed-form LDLᵀ.
+    ///
+    /// The same checks and error variants as the general path, in the same order: the pose
+    /// residual |Γ_i| / b² ≤ [`super::POSE_TOLERANCE`] (P comes from FK of the same θ, so it
+    /// holds by construction, but it stays as a guard), |det N| / b³ and |s_i| / (a b) against
+    /// [`super::SINGULAR_TOLERANCE`], and a positive pivot for every step of the factorisation
+    /// of M (as the Cholesky of nalgebra requires).
+    #[inline]
+    fn forward_dynamics_core(
+        &self,
+        theta: &Vector3<f64>,
+        position: &Vector3<f64>,
+        trig: &Trig,
+        dtheta: &Vector3<f64>,
+        tau: &Vector3<f64>,
+        force: &Vector3<f64>,
+    ) -> Result<Vector3<f64>, DeltaError> {
+        let ArrayJacobian { n, cof, inv_det, j } = self.jacobian_arrays(theta, position, trig)?;
+        let p = self.params();
+        let a = p.arm_length;
+        let radial = self.radial_directions();
+        let (c, sn) = (trig.cos, trig.sin);
+        let n_inv = |r: usize, col: usize| cof[col][r] * inv_det;
         let dq = [dtheta.x, dtheta.y, dtheta.z];
         let velocity = [dot(&j[0], &dq), dot(&j[1], &dq), dot(&j[2], &dq)];
         // γ_i = |Ṗ − θ̇_i ∂B_i/∂θ_i|² − θ̇_i² n_i·∂²B_i/∂θ_i² (§2.5).
@@ -389,8 +417,10 @@ impl Delta {
     ) -> Result<(Vector3<f64>, Vector3<f64>), DeltaError> {
         check_finite("state rates dtheta", &state.dtheta)?;
         let position = self.fk_trig(&state.theta, trig)?;
-        let jacobian = self.jacobian_trig(&state.theta, &position, trig)?;
-        Ok((position, jacobian.j * state.dtheta))
+        let j = self.jacobian_arrays(&state.theta, &position, trig)?.j;
+        let dq = [state.dtheta.x, state.dtheta.y, state.dtheta.z];
+        let velocity = Vector3::new(dot(&j[0], &dq), dot(&j[1], &dq), dot(&j[2], &dq));
+        Ok((position, velocity))
     }
 
     /// Total energy E = T + V (J), physics.md §3.1:
