@@ -25,7 +25,7 @@ use util::{Entry, md, rate, ssd, var, write_zip};
 const TIMEOUT: Duration = Duration::from_secs(120);
 
 /// The C test FMU; its misbehaviour is picked with `-DMODE_...`.
-const C_SOURCE: &str = include_str!("corpus/cfmu.c");
+const C_SOURCE: &str = concat!(include_str!("c/fmi2_min.h"), include_str!("corpus/cfmu.c"));
 
 /// Modes compiled once per test process: (mode, path of the .so); None without a C compiler.
 fn c_binaries() -> &'static Option<Vec<(&'static str, PathBuf)>> {

@@ -12,23 +12,11 @@ use mrsim::load::{LoadError, load};
 use mrsim::unit::Status;
 use util::*;
 
-const C_FMU: &str = r#"
+const C_FMU: &str = concat!(
+    include_str!("c/fmi2_min.h"),
+    r#"
 #include <stdlib.h>
 #include <string.h>
-typedef void *fmi2Component;
-typedef void *fmi2ComponentEnvironment;
-typedef unsigned int fmi2ValueReference;
-typedef int fmi2Boolean;
-typedef const char *fmi2String;
-typedef enum { fmi2OK, fmi2Warning, fmi2Discard, fmi2Error, fmi2Fatal, fmi2Pending } fmi2Status;
-typedef enum { fmi2ModelExchange, fmi2CoSimulation } fmi2Type;
-typedef struct {
-  void (*logger)(fmi2ComponentEnvironment, fmi2String, fmi2Status, fmi2String, fmi2String, ...);
-  void *(*allocateMemory)(size_t, size_t);
-  void (*freeMemory)(void *);
-  void (*stepFinished)(fmi2ComponentEnvironment, fmi2Status);
-  fmi2ComponentEnvironment componentEnvironment;
-} fmi2CallbackFunctions;
 typedef struct { const fmi2CallbackFunctions *cb; char name[64]; double t; } Inst;
 static int live = 0;
 #define LOG(i, st, cat, ...) (i)->cb->logger((i)->cb->componentEnvironment, (i)->name, st, cat, __VA_ARGS__)
@@ -81,7 +69,8 @@ fmi2Status fmi2DoStep(fmi2Component c, double t, double h, fmi2Boolean no) {
   return fmi2OK;
 }
 #endif
-"#;
+"#
+);
 
 /// Builds cfmu.fmu in `dir` (with `-D<define>` if given); None without a C compiler.
 fn c_fmu(dir: &Path, file: &str, define: Option<&str>) -> Option<PathBuf> {

@@ -4,20 +4,6 @@
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
-typedef void *fmi2Component;
-typedef void *fmi2ComponentEnvironment;
-typedef unsigned int fmi2ValueReference;
-typedef int fmi2Boolean;
-typedef const char *fmi2String;
-typedef enum { fmi2OK, fmi2Warning, fmi2Discard, fmi2Error, fmi2Fatal, fmi2Pending } fmi2Status;
-typedef enum { fmi2ModelExchange, fmi2CoSimulation } fmi2Type;
-typedef struct {
-  void (*logger)(fmi2ComponentEnvironment, fmi2String, fmi2Status, fmi2String, fmi2String, ...);
-  void *(*allocateMemory)(size_t, size_t);
-  void (*freeMemory)(void *);
-  void (*stepFinished)(fmi2ComponentEnvironment, fmi2Status);
-  fmi2ComponentEnvironment componentEnvironment;
-} fmi2CallbackFunctions;
 typedef struct { const fmi2CallbackFunctions *cb; char name[64]; double t, u; int n; } Inst;
 #define LOG(i, st, cat, ...) (i)->cb->logger((i)->cb->componentEnvironment, (i)->name, st, cat, __VA_ARGS__)
 #define LATE(t) ((t) >= 0.3 - 1e-9)
