@@ -6,7 +6,7 @@
 //!   `e_R = |log(R_mᵀR̂)|` (depends on R_m), `e_track_R = |e_R|` of the control law (depends
 //!   on R_m) and `e_track_omega = |e_ω|` (depends on every input); observer state
 //!   `R_hat[i,j]`, `omega_hat[1..3]` (no direct feedthrough).
-//! - Periodic: `period` (s, default 1 ms); fmi2DoStep accepts only that step.
+//! - Periodic: `period` (s, default 1 ms), its own tick clock; any communication step (fmu-kit).
 //!
 //! Output equations at t, with ω = ω̂ (observer 1, 2) or ω_m (observer 0), models::attitude:
 //! - mode 0: τ = 0; errors of regulation to R_d;
@@ -201,11 +201,12 @@ impl Model for AttitudeController {
         "Geometric PD / PD+FF attitude controller with Luenberger or Riemannian observer (physics.md 4.5-4.7).",
         1,
         1000,
-    );
+    )
+    .period_parameter("period");
 
     #[rustfmt::skip]
     const VARIABLES: &'static [Variable] = &[
-        par("period", PERIOD, 1e-3, "s", "Controller period (> 0); the only accepted step size"),
+        par("period", PERIOD, 1e-3, "s", "Controller period (> 0); it samples on this clock whatever the communication step"),
         int("mode", MODE, 2, "0 = observer only (tau = 0), 1 = PD regulation to R_d, 2 = PD+FF tracking"),
         int("observer", OBSERVER, 0, "0 = none (use omega_m), 1 = Luenberger, 2 = Riemannian"),
         int("curvature_sign", CURVATURE_SIGN, -1, "Sign of the curvature term of the Riemannian observer: -1 (correct), +1"),

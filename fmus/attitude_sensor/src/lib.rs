@@ -4,7 +4,7 @@
 //! - Inputs: `R[i,j]` (rotation, row-major), `omega[1..3]` (rad/s).
 //! - Outputs (direct feedthrough, sampled at the communication point t):
 //!   `R_m[i,j]` depends on `R[i,j]`, `omega_m[k]` on `omega[k]`.
-//! - Periodic: `period` (s, default 1 ms); fmi2DoStep accepts only that step.
+//! - Periodic: `period` (s, default 1 ms), its own tick clock; any communication step (fmu-kit).
 //!
 //! Output at sample k, t_k = t0 + k·period (physics.md §4.7, measured R):
 //! R_m = R exp(n_k^), ω_m = ω + m_k, with n_k ~ N(0, sigma_R² 1), m_k ~ N(0, sigma_omega² 1)
@@ -89,11 +89,12 @@ impl Model for AttitudeSensor {
         "Sampled attitude and angular-velocity sensor with seeded noise (physics.md 4.7).",
         1,
         1000,
-    );
+    )
+    .period_parameter("period");
 
     #[rustfmt::skip]
     const VARIABLES: &'static [Variable] = &[
-        Variable::real("period", PERIOD).parameter().start(1e-3).unit("s").desc("Sampling period (> 0); the only accepted step size"),
+        Variable::real("period", PERIOD).parameter().start(1e-3).unit("s").desc("Sampling period (> 0); it samples on this clock whatever the communication step"),
         Variable::boolean("noise", NOISE).parameter().start_bool(false).desc("Add seeded Gaussian noise"),
         Variable::real("sigma_R", SIGMA_R).parameter().start(1e-3).unit("rad").desc("Attitude noise: R_m = R exp(n^), n ~ N(0, sigma_R^2 1)"),
         Variable::real("sigma_omega", SIGMA_OMEGA).parameter().start(1e-3).unit("rad/s").desc("Angular-velocity noise standard deviation"),

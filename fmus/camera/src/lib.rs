@@ -4,7 +4,7 @@
 //! - Outputs, all state (no direct feedthrough): the frame released at the communication point,
 //!   `u`, `v`, `d` (px), `valid`, its capture time `t_capture` (s) and index `frame` (−1 and
 //!   zeros before the first release, at t_0 … t_{r−1}).
-//! - Periodic: `period` T (s, default 1/120; fmi2DoStep accepts only that step, e.g. 0.008 for
+//! - Periodic: `period` T (s, default 1/120; its own tick clock, any communication step (fmu-kit); e.g. 0.008 for
 //!   a master on a 0.5 ms grid). `latency` r ≥ 1 frames, `^W R_C` = diag(1, −1, −1) (looking down).
 //!
 //! Update (the step from t_k): frame k is captured from the inputs at t_k,
@@ -88,7 +88,8 @@ impl Model for CameraFmu {
         1,
         120,
     )
-    .stop_time(1.0);
+    .stop_time(1.0)
+    .period_parameter("period");
 
     #[rustfmt::skip]
     const VARIABLES: &'static [Variable] = fmu_support::variables![&camera::variables(0), &[
@@ -97,7 +98,7 @@ impl Model for CameraFmu {
         Variable::real("sigma_uv", SIGMA_UV).parameter().start(0.1).unit("px").desc("Noise standard deviation of u and v (>= 0)"),
         Variable::real("sigma_d", SIGMA_D).parameter().start(0.2).unit("px").desc("Noise standard deviation of d (>= 0)"),
         Variable::integer("seed", SEED).parameter().start_int(1).desc("Noise generator seed (same seed, same noise)"),
-        Variable::real("period", PERIOD).parameter().start(1.0 / 120.0).unit("s").desc("Frame period T (> 0); the only accepted step size"),
+        Variable::real("period", PERIOD).parameter().start(1.0 / 120.0).unit("s").desc("Frame period T (> 0); it samples on this clock whatever the communication step"),
         Variable::real("P[1]", P[0]).input().start(0.0).unit("m").desc("Platform position x"),
         Variable::real("P[2]", P[1]).input().start(0.0).unit("m").desc("Platform position y"),
         Variable::real("P[3]", P[2]).input().start(-0.75).unit("m").desc("Platform position z"),

@@ -3,7 +3,7 @@
 //! - Inputs: `theta[1..3]` (rad), `dtheta[1..3]` (rad/s): the plant's joint state.
 //! - Outputs, sampled at the communication point t (direct feedthrough):
 //!   `theta_m[i]` depends on `theta[i]` only, `dtheta_m[i]` on `dtheta[i]` only.
-//! - Periodic, Δ = 1/2000 s (physics.md §7); any other step size is rejected.
+//! - Periodic, Δ = 1/2000 s (physics.md §7); its own tick clock; any communication step (fmu-kit).
 //! - Parameter `counts_per_rev` (0 = exact, the default; physics.md §7 option: 2^16).
 //!
 //! Output equations, with q = 2π / counts_per_rev (physics.md §7, resolver quantisation):

@@ -2,6 +2,7 @@
 //! known values, the model, time, logger. FMU state get/set/serialize live here too.
 //! Everything here is safe Rust on slices; `export.rs` turns C pointers into those slices.
 
+use crate::clock::TickClock;
 use crate::log::{Level, Logger};
 use crate::model::{Model, StateReader, StateWriter, Values};
 use crate::state::State;
@@ -14,11 +15,16 @@ pub(crate) const DISCARD: Status = sys::fmi2Status_fmi2Discard;
 pub(crate) const ERROR: Status = sys::fmi2Status_fmi2Error;
 pub(crate) const FATAL: Status = sys::fmi2Status_fmi2Fatal;
 
-/// Relative tolerance on the step size of periodic models and on the communication point.
+/// Relative tolerance on the communication point (against the FMU's own time).
 pub const TIME_TOLERANCE: f64 = 1e-9;
 
+/// A tick of a periodic model lies in a step when it is earlier than the step's end by more
+/// than this fraction of the period: a master's float time (40000 steps of 0.001 s, or a
+/// remainder step of 1e-15 s) reaches the tick instead of leaving a remainder tick.
+pub const TICK_TOLERANCE: f64 = 1e-6;
+
 const STATE_MAGIC: &[u8; 8] = b"DCFMUKIT";
-const STATE_FORMAT: u64 = 1;
+const STATE_FORMAT: u64 = 2;
 
 /// `%.17g` of C: 17 significant digits, trailing zeros removed.
 pub fn g17(x: f64) -> String {
@@ -85,6 +91,27 @@ pub(crate) struct Snapshot<M> {
     stop_time: Option<f64>,
     values: Values,
     model: Option<M>,
+    ticks: Option<Ticks>,
+    held: Option<M>,
+}
+
+/// The tick clock of a periodic instance: tick k at t_start + k T (exact, see [`TickClock`])
+/// and the index of the next tick to execute.
+#[derive(Clone, Copy)]
+struct Ticks {
+    clock: TickClock,
+    next: u64,
+}
+
+impl Ticks {
+    /// Is tick k earlier than `end` by more than the tolerance?
+    fn before(&self, k: u64, end: f64) -> bool {
+        self.clock.time(k) < end - TICK_TOLERANCE * self.clock.period()
+    }
+    /// Is `t` tick k, within the tolerance?
+    fn at(&self, k: u64, t: f64) -> bool {
+        (self.clock.time(k) - t).abs() <= TICK_TOLERANCE * self.clock.period()
+    }
 }
 
 /// One FMU instance.
@@ -97,6 +124,13 @@ pub(crate) struct Instance<M: Model> {
     stop_time: Option<f64>,
     values: Values,
     model: Option<M>,
+    /// Periodic models only: the tick clock (built with the model).
+    ticks: Option<Ticks>,
+    /// Periodic models between ticks: the model as it was when the last tick's outputs were
+    /// read, i.e. the outputs held until the next tick (`None` on a tick).
+    held: Option<M>,
+    /// A step other than one period was logged (once per instance).
+    noted_step: bool,
     outputs_dirty: bool,
     /// What fmi2Get*/fmi2Set* need to know, by value reference (dense; holes are unknown).
     refs: Box<[Ref]>,
@@ -280,6 +314,9 @@ impl<M: Model> Instance<M> {
             stop_time: None,
             values: Values::from_starts(vars),
             model: None,
+            ticks: None,
+            held: None,
+            noted_step: false,
             outputs_dirty: true,
             refs: refs_of(vars),
         }
@@ -331,6 +368,12 @@ impl<M: Model> Instance<M> {
         let mut m = M::new(&self.values).map_err(|e| format!("{func}: {e}"))?;
         m.initialize(&self.values, self.start_time)
             .map_err(|e| format!("{func}: {e}"))?;
+        self.ticks = m.period().map(|p| {
+            let mut clock = TickClock::new(p);
+            clock.t_start = self.start_time;
+            Ticks { clock, next: 0 }
+        });
+        self.held = None;
         self.model = Some(m);
         self.outputs_dirty = true;
         Ok(())
@@ -396,14 +439,15 @@ impl<M: Model> Instance<M> {
                 },
                 Read::Time => T::from_value(Value::Real(self.time)),
                 _ => {
-                    if !current {
+                    if !current && self.held.is_none() {
                         let var = &M::VARIABLES[e.var as usize];
                         if let Err(err) = self.refresh_outputs(func, var) {
                             return self.read_failed(func, vr, Some(err));
                         }
                         current = true;
                     }
-                    match self.model.as_ref().and_then(|m| T::from_model(m, vr)) {
+                    let model = self.held.as_ref().or(self.model.as_ref());
+                    match model.and_then(|m| T::from_model(m, vr)) {
                         Some(x) => x,
                         None => return self.read_failed(func, vr, None),
                     }
@@ -563,6 +607,8 @@ impl<M: Model> Instance<M> {
         self.stop_time = None;
         self.values = Values::from_starts(M::VARIABLES);
         self.model = None;
+        self.ticks = None;
+        self.held = None;
         self.outputs_dirty = true;
         self.info("fmi2Reset: back to state instantiated");
         OK
@@ -587,19 +633,14 @@ impl<M: Model> Instance<M> {
                 g17(self.time)
             ));
         }
-        let Some(model) = self.model.as_mut() else {
+        if self.model.is_none() {
             return self.fail(format!("{f}: no model (internal error)"));
-        };
-        if let Some(p) = model.period()
-            && (h - p).abs() > TIME_TOLERANCE * p
-        {
-            return self.fail(format!(
-                "{f}: communication step size {} differs from the period {} of this periodic FMU",
-                g17(h),
-                g17(p)
-            ));
         }
-        if let Err(e) = model.step(&self.values, t, h) {
+        let result = match self.ticks {
+            Some(ticks) => self.step_ticks(ticks, t, h),
+            None => self.step_model(t, h),
+        };
+        if let Err(e) = result {
             return self.model_failed(format!(
                 "{f}: step from t = {} by h = {}: {e}",
                 g17(t),
@@ -610,6 +651,67 @@ impl<M: Model> Instance<M> {
         self.time = t + h;
         self.outputs_dirty = true;
         OK
+    }
+
+    fn step_model(&mut self, t: f64, h: f64) -> Result<(), crate::ModelError> {
+        match self.model.as_mut() {
+            Some(m) => m.step(&self.values, t, h),
+            None => Ok(()),
+        }
+    }
+
+    /// A periodic model over [t, t + h): every tick t_k in it executes, in order, with the
+    /// inputs set for this step (`Model::step(values, t_k, T)`). A step that is exactly one
+    /// period from a tick is today's single call with the master's t and h. A step that ends
+    /// between two ticks keeps the outputs of its last tick (as read before that tick's
+    /// update) until the next tick; a step with no tick in it changes nothing.
+    fn step_ticks(&mut self, mut ticks: Ticks, t: f64, h: f64) -> Result<(), crate::ModelError> {
+        let end = t + h;
+        if ticks.at(ticks.next, t) && ticks.at(ticks.next + 1, end) {
+            self.held = None;
+            self.step_model(t, h)?;
+            ticks.next += 1;
+            self.ticks = Some(ticks);
+            return Ok(());
+        }
+        let period = ticks.clock.period();
+        if !self.noted_step {
+            self.noted_step = true;
+            self.info(format!(
+                "fmi2DoStep: step size {} is not the period {} s of this periodic FMU; it samples \
+                 on its own clock t_k = t_start + k T: a step over [t, t + h) executes every tick \
+                 t_k in it with the inputs set for the step, and outputs are held between ticks \
+                 (logged once)",
+                g17(h),
+                g17(period)
+            ));
+        }
+        while ticks.before(ticks.next, end) {
+            let k = ticks.next;
+            let Some(model) = self.model.as_mut() else {
+                break;
+            };
+            if !ticks.before(k + 1, end) && !ticks.at(k + 1, end) {
+                // The step ends inside tick k's period: what is read until the next tick.
+                model.outputs(&self.values)?;
+                self.held = Some(model.clone());
+            } else {
+                self.held = None;
+            }
+            let t_k = if ticks.at(k, t) {
+                t
+            } else {
+                ticks.clock.time(k)
+            };
+            model.step(&self.values, t_k, period)?;
+            ticks.next = k + 1;
+            self.ticks = Some(ticks);
+        }
+        if ticks.at(ticks.next, end) {
+            // The step reached the next tick: its outputs are live (feedthrough) again.
+            self.held = None;
+        }
+        Ok(())
     }
 
     pub(crate) fn last_successful_time(&self) -> f64 {
@@ -627,6 +729,8 @@ impl<M: Model> Instance<M> {
             stop_time: self.stop_time,
             values: self.values.clone(),
             model: self.model.clone(),
+            ticks: self.ticks,
+            held: self.held.clone(),
         }
     }
 
@@ -640,6 +744,8 @@ impl<M: Model> Instance<M> {
         self.stop_time = s.stop_time;
         self.values = s.values.clone();
         self.model = s.model.clone();
+        self.ticks = s.ticks;
+        self.held = s.held.clone();
         self.outputs_dirty = true;
         Ok(())
     }
@@ -672,14 +778,17 @@ impl<M: Model> Instance<M> {
                 }
             }
         }
-        w.bool(s.model.is_some());
-        if let Some(m) = &s.model {
-            let mut mw = StateWriter::new();
-            m.save_state(&mut mw);
-            let bytes = mw.into_bytes();
-            w.u64(bytes.len() as u64);
-            w.bytes(&bytes);
+        for m in [&s.model, &s.held] {
+            w.bool(m.is_some());
+            if let Some(m) = m {
+                let mut mw = StateWriter::new();
+                m.save_state(&mut mw);
+                let bytes = mw.into_bytes();
+                w.u64(bytes.len() as u64);
+                w.bytes(&bytes);
+            }
         }
+        w.u64(s.ticks.map_or(0, |t| t.next));
         w.into_bytes()
     }
 
@@ -731,7 +840,10 @@ impl<M: Model> Instance<M> {
             slots.push(v);
         }
         let values = Values::from_slots(slots);
-        let model = if r.bool().map_err(e)? {
+        let mut read_model = || -> Result<Option<M>, String> {
+            if !r.bool().map_err(e)? {
+                return Ok(None);
+            }
             let len = r.u64().map_err(e)?;
             if len > r.remaining() as u64 {
                 return Err(format!("model state of {len} bytes is truncated"));
@@ -745,10 +857,19 @@ impl<M: Model> Instance<M> {
                     mr.remaining()
                 ));
             }
-            Some(m)
-        } else {
-            None
+            Ok(Some(m))
         };
+        let model = read_model()?;
+        let held = read_model()?;
+        if held.is_some() && model.is_none() {
+            return Err("serialized state holds outputs but no model".to_owned());
+        }
+        let next = r.u64().map_err(e)?;
+        let ticks = model.as_ref().and_then(|m| m.period()).map(|p| {
+            let mut clock = TickClock::new(p);
+            clock.t_start = start_time;
+            Ticks { clock, next }
+        });
         if r.remaining() != 0 {
             return Err(format!(
                 "{} unread bytes after the FMU state",
@@ -763,6 +884,8 @@ impl<M: Model> Instance<M> {
             stop_time: has_stop.then_some(stop),
             values,
             model,
+            ticks,
+            held,
         })
     }
 }

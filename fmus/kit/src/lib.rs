@@ -21,11 +21,20 @@
 //! - Rejected calls (illegal order, bad arguments) return fmi2Error and change nothing. A model
 //!   error in `step` or `outputs` moves the instance to state error (getters, fmi2SetFMUstate,
 //!   fmi2Reset, fmi2Terminate and fmi2FreeInstance stay legal).
-//! - Periodic FMUs reject a step size other than the period (relative tolerance
-//!   [`TIME_TOLERANCE`]); every FMU rejects a communication point other than its current time.
+//! - Periodic FMUs accept any step size h > 0 and keep their own exact tick clock (tick k at
+//!   t_start + k T from the integer k, [`TickClock`]): fmi2DoStep over [t, t + h) executes every
+//!   tick in it, in order, with the inputs set for the step; a step that ends within
+//!   [`TICK_TOLERANCE`] of the period before a tick reaches that tick (no remainder tick). A
+//!   step shorter than the period with no tick in it changes nothing (outputs held); a step
+//!   that ends between ticks shows, until the next tick, the outputs of its last tick as they
+//!   were read before that tick's update. A step of exactly one period from a tick is the
+//!   model's single `step(t, h)` with the master's t and h, so a master on the FMU's grid sees
+//!   exactly the per-tick behaviour. Steps other than the period are logged once per instance.
+//!   Every FMU rejects a communication point other than its current time ([`TIME_TOLERANCE`]).
 //!   The FMU's time after a step is `t + h` as given, never accumulated.
 #![warn(missing_docs)]
 
+mod clock;
 mod instance;
 mod log;
 mod model;
@@ -36,7 +45,8 @@ pub mod state;
 pub mod table;
 pub mod xml;
 
-pub use instance::{TIME_TOLERANCE, g17};
+pub use clock::{TickClock, exact_fraction};
+pub use instance::{TICK_TOLERANCE, TIME_TOLERANCE, g17};
 pub use model::{Model, ModelError, StateReader, StateWriter, Values};
 pub use table::{
     Causality, Initial, ModelInfo, Period, Rate, Unit, Value, VarType, Variability, Variable,

@@ -325,8 +325,8 @@ impl Period {
 pub enum Rate {
     /// Any step size (`canHandleVariableCommunicationStepSize="true"`).
     Continuous,
-    /// Only steps of exactly this period (`canHandleVariableCommunicationStepSize="false"`,
-    /// DefaultExperiment stepSize = period).
+    /// Samples on its own exact clock of this period (DefaultExperiment stepSize = period,
+    /// the exact fraction in the vendor annotation); any communication step is accepted.
     Periodic(Period),
 }
 
@@ -347,6 +347,9 @@ pub struct ModelInfo {
     pub step_hint: Option<f64>,
     /// Units used by the table that are not in [`SI_UNITS`].
     pub units: &'static [Unit],
+    /// The Real parameter (s) that sets the period of a periodic model, if it has one; the
+    /// vendor annotation names it so that a master schedules the value actually set.
+    pub period_parameter: Option<&'static str>,
 }
 
 impl ModelInfo {
@@ -360,6 +363,7 @@ impl ModelInfo {
             stop_time: 10.0,
             step_hint: None,
             units: &[],
+            period_parameter: None,
         }
     }
     /// A periodic model of period `num/den` seconds, stop time 10 s.
@@ -381,6 +385,11 @@ impl ModelInfo {
     /// DefaultExperiment stepSize for a continuous model.
     pub const fn step_hint(mut self, h: f64) -> Self {
         self.step_hint = Some(h);
+        self
+    }
+    /// The period is the Real parameter `name` (s), whose start value is the table's period.
+    pub const fn period_parameter(mut self, name: &'static str) -> Self {
+        self.period_parameter = Some(name);
         self
     }
     /// Extra units beyond [`SI_UNITS`].
@@ -443,6 +452,24 @@ pub fn validate(info: &ModelInfo, vars: &[Variable]) -> Result<(), String> {
         && (p.num == 0 || p.den == 0)
     {
         return Err(format!("period {}/{} must be positive", p.num, p.den));
+    }
+    if let Some(name) = info.period_parameter {
+        let Rate::Periodic(p) = info.rate else {
+            return Err(format!(
+                "period parameter {name}: the model is not periodic"
+            ));
+        };
+        let ok = vars.iter().any(|v| {
+            v.name == name
+                && v.causality == C::Parameter
+                && v.start == Some(Value::Real(p.seconds()))
+        });
+        if !ok {
+            return Err(format!(
+                "period parameter {name} must be a Real parameter with start {} s (the period)",
+                p.seconds()
+            ));
+        }
     }
     if !(info.stop_time.is_finite()
         && info.start_time.is_finite()

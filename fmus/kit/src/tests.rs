@@ -125,34 +125,69 @@ impl Model for Toy {
 export_fmi2!(Toy);
 use __fmu_kit_fmi2 as f;
 
-/// Periodic at 1/120 s: z counts steps. Driven through the generic functions (one
+/// Periodic at 1/120 s: z counts ticks, `last_t` is the time of the last tick, and
+/// y = u + z is a sampled output with feedthrough. Driven through the generic functions (one
 /// `export_fmi2!` per binary).
 #[derive(Clone, Debug)]
 struct Tick {
     z: f64,
+    last_t: f64,
+    y: f64,
 }
+
+const TICK_Z: u32 = 0;
+const TICK_U: u32 = 1;
+const TICK_Y: u32 = 2;
+const TICK_LAST_T: u32 = 3;
 
 impl Model for Tick {
     const INFO: ModelInfo = ModelInfo::periodic("tick", "counts", 1, 120);
-    const VARIABLES: &'static [Variable] = &[Variable::real("z", 0)
-        .output()
-        .variability(Variability::Discrete)
-        .no_feedthrough()];
+    const VARIABLES: &'static [Variable] = &[
+        Variable::real("z", TICK_Z)
+            .output()
+            .variability(Variability::Discrete)
+            .no_feedthrough(),
+        Variable::real("u", TICK_U).input().start(0.0),
+        Variable::real("y", TICK_Y)
+            .output()
+            .variability(Variability::Discrete)
+            .depends_on(&["u"]),
+        Variable::real("last_t", TICK_LAST_T)
+            .output()
+            .variability(Variability::Discrete)
+            .no_feedthrough(),
+    ];
     fn new(_: &Values) -> Result<Self, ModelError> {
-        Ok(Tick { z: 0.0 })
+        Ok(Tick {
+            z: 0.0,
+            last_t: -1.0,
+            y: 0.0,
+        })
     }
-    fn step(&mut self, _: &Values, _: f64, _: f64) -> Result<(), ModelError> {
+    fn step(&mut self, _: &Values, t: f64, _: f64) -> Result<(), ModelError> {
         self.z += 1.0;
+        self.last_t = t;
         Ok(())
     }
-    fn get_real(&self, _: u32) -> Option<f64> {
-        Some(self.z)
+    fn outputs(&mut self, v: &Values) -> Result<(), ModelError> {
+        self.y = v.real(TICK_U) + self.z;
+        Ok(())
+    }
+    fn get_real(&self, vr: u32) -> Option<f64> {
+        match vr {
+            TICK_Z => Some(self.z),
+            TICK_Y => Some(self.y),
+            TICK_LAST_T => Some(self.last_t),
+            _ => None,
+        }
     }
     fn save_state(&self, w: &mut StateWriter) {
-        w.f64(self.z)
+        w.f64s(&[self.z, self.last_t, self.y])
     }
     fn load_state(&mut self, r: &mut StateReader<'_>) -> Result<(), ModelError> {
-        self.z = r.f64()?;
+        let mut x = [0.0; 3];
+        r.f64s_into(&mut x)?;
+        [self.z, self.last_t, self.y] = x;
         Ok(())
     }
 }
@@ -870,12 +905,13 @@ fn status_and_unsupported_functions() {
 
 use std::ffi::CStr;
 
-#[test]
-fn periodic_models_reject_other_step_sizes() {
-    install_logger();
-    let name = c"tick";
+/// A `Tick` instance in step mode at t = 0 (`logging_on` shows the OK-level lines).
+///
+/// # Safety
+/// Only the generic entry points with valid arguments.
+unsafe fn tick_instance(name: &std::ffi::CStr, logging_on: bool) -> fmi2Component {
     let guid = CString::new(xml::guid("tick", &Tick::INFO, Tick::VARIABLES).unwrap()).unwrap();
-    // SAFETY: the generic entry points with valid arguments.
+    // SAFETY: valid arguments.
     unsafe {
         let c = export::instantiate::<Tick>(
             "tick",
@@ -885,30 +921,164 @@ fn periodic_models_reject_other_step_sizes() {
             std::ptr::null(),
             callbacks(),
             0,
-            0,
+            logging_on as fmi2Boolean,
         );
         assert!(!c.is_null());
         assert_eq!(export::enter_initialization_mode::<Tick>(c), OK);
         assert_eq!(export::exit_initialization_mode::<Tick>(c), OK);
-        assert_eq!(export::do_step::<Tick>(c, 0.0, 0.01, 0), ERR);
-        assert_eq!(
-            last_log("tick"),
-            "fmi2DoStep: communication step size 0.01 differs from the period 0.0083333333333333332 of this periodic FMU"
-        );
+        c
+    }
+}
+
+/// z, y and last_t of a `Tick` instance.
+unsafe fn tick_read(c: fmi2Component) -> [f64; 3] {
+    let mut x = [0.0; 3];
+    let vrs = [TICK_Z, TICK_Y, TICK_LAST_T];
+    // SAFETY: three value references, three values.
+    assert_eq!(
+        unsafe { export::get_real::<Tick>(c, vrs.as_ptr(), 3, x.as_mut_ptr()) },
+        OK
+    );
+    x
+}
+
+/// Steps `c` from t0 by `h` until t reaches `stop` (float sums, as single-rate masters do),
+/// the last step shortened to end at `stop`; returns the time reached.
+unsafe fn tick_steps(c: fmi2Component, t0: f64, h: f64, stop: f64) -> f64 {
+    let mut t = t0;
+    while t < stop {
+        let step = h.min(stop - t);
+        // SAFETY: a valid instance.
+        assert_eq!(unsafe { export::do_step::<Tick>(c, t, step, 0) }, OK, "step at t = {t}");
+        t += step;
+    }
+    t
+}
+
+#[test]
+fn periodic_models_on_their_grid_step_once_per_tick() {
+    install_logger();
+    // SAFETY: the generic entry points with valid arguments.
+    unsafe {
+        let c = tick_instance(c"tick_grid", true);
         // Times from integer ticks, as mrsim computes them: 1200 steps = 10 s.
         for n in 0..1200u32 {
             let t = f64::from(n) / 120.0;
             let h = f64::from(n + 1) / 120.0 - t;
-            assert_eq!(
-                export::do_step::<Tick>(c, t, h, 0),
-                OK,
-                "step {n}: {}",
-                last_log("tick")
-            );
+            assert_eq!(export::do_step::<Tick>(c, t, h, 0), OK, "step {n}");
         }
-        let mut z = 0.0;
-        assert_eq!(export::get_real::<Tick>(c, &0, 1, &mut z), OK);
-        assert_eq!(z, 1200.0);
+        // Each tick got the master's own t (the last one is 1199/120, bit for bit).
+        assert_eq!(tick_read(c), [1200.0, 1200.0, 1199.0 / 120.0]);
+        // On its grid the FMU logs nothing about step sizes.
+        assert!(logs("tick_grid").iter().all(|l| !l.contains("not the period")));
+        export::free_instance::<Tick>(c);
+    }
+}
+
+#[test]
+fn periodic_models_accept_any_step_and_keep_their_clock() {
+    install_logger();
+    // (base step of a single-rate master, what it is like)
+    let masters = [
+        (0.0005, "libcosim at 0.5 ms: several steps per tick"),
+        (0.008, "libcosim's 1/120 s quantised to 8 ms: 0 or 1 tick per step"),
+        (0.05, "6 ticks in one step"),
+        (1.0, "one step over the whole second"),
+        (1.0 / 120.0, "the period as a float sum: remainder step at the end"),
+    ];
+    for (h, what) in masters {
+        // SAFETY: the generic entry points with valid arguments.
+        unsafe {
+            let c = tick_instance(c"tick_any", false);
+            let t = tick_steps(c, 0.0, h, 1.0);
+            // Ticks 0..=119 are in [0, 1); tick 120 at t = 1 belongs to the next step.
+            // A master whose t is within the tolerance of a tick passes its own t; otherwise
+            // the tick runs at its exact time k/120.
+            let [z, _, last_t] = tick_read(c);
+            assert_eq!(z, 120.0, "{what} (h = {h}, t = {t})");
+            assert!((last_t - 119.0 / 120.0).abs() < 1e-14, "{what}: last tick at {last_t}");
+            if h == 0.0005 {
+                assert_eq!(last_t, 119.0 / 120.0, "{what}: off the master's grid");
+            }
+            export::free_instance::<Tick>(c);
+        }
+    }
+    // A float remainder step (1.1e-16 s after 120 float steps of 1/120 s) adds no tick.
+    // SAFETY: as above.
+    unsafe {
+        let c = tick_instance(c"tick_rem", false);
+        let mut t = 0.0;
+        for _ in 0..120 {
+            assert_eq!(export::do_step::<Tick>(c, t, 1.0 / 120.0, 0), OK);
+            t += 1.0 / 120.0;
+        }
+        assert!(t < 1.0, "the float sum falls short of 1: {t}");
+        assert_eq!(export::do_step::<Tick>(c, t, 1.0 - t, 0), OK);
+        assert_eq!(tick_read(c)[0], 120.0);
+        // The next full period executes tick 120 at its exact time.
+        assert_eq!(export::do_step::<Tick>(c, 1.0, 1.0 / 120.0, 0), OK);
+        assert_eq!(tick_read(c)[0], 121.0);
+        export::free_instance::<Tick>(c);
+    }
+}
+
+#[test]
+fn periodic_outputs_are_held_between_ticks() {
+    install_logger();
+    let period = 1.0 / 120.0;
+    // SAFETY: the generic entry points with valid arguments.
+    unsafe {
+        let c = tick_instance(c"tick_held", true);
+        assert_eq!(export::set_real::<Tick>(c, &TICK_U, 1, &1.0), OK);
+        // A quarter period later the outputs are those read at tick 0, before its update
+        // (z = 0, last_t = -1, y = u + z = 1), whatever the input does meanwhile.
+        const AT_TICK_0: [f64; 3] = [0.0, 1.0, -1.0];
+        assert_eq!(export::do_step::<Tick>(c, 0.0, period / 4.0, 0), OK);
+        assert_eq!(export::set_real::<Tick>(c, &TICK_U, 1, &5.0), OK);
+        assert_eq!(tick_read(c), AT_TICK_0);
+        // A state saved between ticks restores the held sample.
+        let mut s: fmi2FMUstate = std::ptr::null_mut();
+        assert_eq!(export::get_fmu_state::<Tick>(c, &mut s), OK);
+        let mut size = 0usize;
+        assert_eq!(export::serialized_fmu_state_size::<Tick>(c, s, &mut size), OK);
+        let mut bytes = vec![0u8; size];
+        assert_eq!(
+            export::serialize_fmu_state::<Tick>(c, s, bytes.as_mut_ptr().cast(), size),
+            OK
+        );
+        // No tick in (T/4, T/2): nothing changes.
+        assert_eq!(export::do_step::<Tick>(c, period / 4.0, period / 4.0, 0), OK);
+        assert_eq!(tick_read(c), AT_TICK_0);
+        // Reaching tick 1: the outputs are live again, with the input set now.
+        assert_eq!(export::do_step::<Tick>(c, period / 2.0, period / 2.0, 0), OK);
+        assert_eq!(tick_read(c), [1.0, 6.0, 0.0]);
+        assert_eq!(export::set_fmu_state::<Tick>(c, s), OK);
+        assert_eq!(tick_read(c), AT_TICK_0);
+        let mut s2: fmi2FMUstate = std::ptr::null_mut();
+        assert_eq!(
+            export::deserialize_fmu_state::<Tick>(c, bytes.as_ptr().cast(), size, &mut s2),
+            OK
+        );
+        assert_eq!(export::do_step::<Tick>(c, period / 4.0, period * 0.75, 0), OK);
+        assert_eq!(export::set_fmu_state::<Tick>(c, s2), OK);
+        assert_eq!(tick_read(c), AT_TICK_0);
+        // The restored instance goes on from the held point: tick 1 executes at T, and at
+        // 1.5 T the outputs are those read at tick 1 (before its update), as a master's
+        // zero-order hold of the tick-1 read would show them.
+        assert_eq!(export::do_step::<Tick>(c, period / 4.0, period * 1.25, 0), OK);
+        assert_eq!(tick_read(c), [1.0, 6.0, 0.0]);
+        assert_eq!(export::do_step::<Tick>(c, period * 1.5, period / 2.0, 0), OK);
+        assert_eq!(tick_read(c), [2.0, 7.0, period]);
+        // The step-size note was logged once, saying how the FMU samples.
+        let notes: Vec<String> = logs("tick_held")
+            .into_iter()
+            .filter(|l| l.contains("is not the period"))
+            .collect();
+        assert_eq!(notes.len(), 1, "{notes:?}");
+        assert!(notes[0].contains("outputs are held between ticks"), "{}", notes[0]);
+        for st in [&mut s, &mut s2] {
+            assert_eq!(export::free_fmu_state::<Tick>(c, st), OK);
+        }
         export::free_instance::<Tick>(c);
     }
 }
@@ -943,7 +1113,9 @@ fn generated_xml_says_what_the_table_says() {
         r#"<Unknown index="5" dependencies=""/>"#,
         r#"<Unknown index="7" dependencies="6"/>"#,
         // Initial unknowns: outputs y, x, valid and the calculated parameter cp (9).
-        "<InitialUnknowns>\n      <Unknown index=\"4\"/>\n      <Unknown index=\"5\"/>\n      <Unknown index=\"7\"/>\n      <Unknown index=\"9\"/>\n    </InitialUnknowns>",
+        // Each depends on its Outputs dependencies and on every parameter (gain 1, x0 2,
+        // flag 8), the knowns of initialisation mode.
+        "<InitialUnknowns>\n      <Unknown index=\"4\" dependencies=\"1 2 3 8\"/>\n      <Unknown index=\"5\" dependencies=\"1 2 8\"/>\n      <Unknown index=\"7\" dependencies=\"1 2 6 8\"/>\n      <Unknown index=\"9\" dependencies=\"1 2 8\"/>\n    </InitialUnknowns>",
     ] {
         assert!(x.contains(want), "missing {want}\nin\n{x}");
     }
@@ -959,7 +1131,7 @@ fn generated_xml_says_what_the_table_says() {
         std::fs::write(dir.join("toy.xml"), &x).unwrap();
         std::fs::write(dir.join("tick.xml"), &p).unwrap();
     }
-    assert!(p.contains(r#"canHandleVariableCommunicationStepSize="false""#));
+    assert!(p.contains(r#"canHandleVariableCommunicationStepSize="true""#));
     assert!(p.contains(r#"stepSize="0.008333333333333333""#));
     assert!(p.contains(r#"<Rate period="1/120" seconds="0.008333333333333333"/>"#));
     assert_ne!(

@@ -111,10 +111,10 @@ fn render(model_identifier: &str, info: &ModelInfo, vars: &[Variable]) -> Result
         escape(info.name),
         escape(info.description)
     );
-    let variable_step = matches!(info.rate, Rate::Continuous);
+    // Periodic models too: they sample on their own clock whatever the step (lib.rs).
     let _ = writeln!(
         w,
-        r#"  <CoSimulation modelIdentifier="{}" canHandleVariableCommunicationStepSize="{variable_step}" canGetAndSetFMUstate="true" canSerializeFMUstate="true" canNotUseMemoryManagementFunctions="true"/>"#,
+        r#"  <CoSimulation modelIdentifier="{}" canHandleVariableCommunicationStepSize="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" canNotUseMemoryManagementFunctions="true"/>"#,
         escape(model_identifier)
     );
 
@@ -180,9 +180,13 @@ fn render(model_identifier: &str, info: &ModelInfo, vars: &[Variable]) -> Result
         real_text(info.stop_time)
     );
     if let Rate::Periodic(p) = info.rate {
+        let parameter = info
+            .period_parameter
+            .map(|n| format!(r#" parameter="{}""#, escape(n)))
+            .unwrap_or_default();
         let _ = writeln!(
             w,
-            r#"  <VendorAnnotations><Tool name="delta-cosim"><Rate period="{}/{}" seconds="{}"/></Tool></VendorAnnotations>"#,
+            r#"  <VendorAnnotations><Tool name="delta-cosim"><Rate period="{}/{}" seconds="{}"{parameter}/></Tool></VendorAnnotations>"#,
             p.num,
             p.den,
             real_text(p.seconds())
@@ -220,7 +224,6 @@ fn render(model_identifier: &str, info: &ModelInfo, vars: &[Variable]) -> Result
     }
     let _ = writeln!(w, "  </ModelVariables>");
 
-    let index_of = |name: &str| vars.iter().position(|v| v.name == name).map(|i| i + 1);
     let _ = writeln!(w, "  <ModelStructure>");
     let outputs: Vec<_> = vars
         .iter()
@@ -230,36 +233,65 @@ fn render(model_identifier: &str, info: &ModelInfo, vars: &[Variable]) -> Result
     if !outputs.is_empty() {
         let _ = writeln!(w, "    <Outputs>");
         for (i, v) in outputs {
-            let deps = match v.dependencies {
-                None => String::new(),
-                Some(names) => {
-                    let mut idx: Vec<usize> = names.iter().filter_map(|n| index_of(n)).collect();
-                    idx.sort_unstable();
-                    idx.dedup();
-                    let list: Vec<String> = idx.iter().map(|i| i.to_string()).collect();
-                    format!(r#" dependencies="{}""#, list.join(" "))
-                }
-            };
+            let deps = v
+                .dependencies
+                .map(|names| dependencies_attr(&input_indices(vars, names)))
+                .unwrap_or_default();
             let _ = writeln!(w, r#"      <Unknown index="{}"{deps}/>"#, i + 1);
         }
         let _ = writeln!(w, "    </Outputs>");
     }
-    let initial_unknowns: Vec<usize> = vars
+    let initial_unknowns: Vec<_> = vars
         .iter()
         .enumerate()
         .filter(|(_, v)| is_initial_unknown(v))
-        .map(|(i, _)| i + 1)
         .collect();
     if !initial_unknowns.is_empty() {
+        // FMI 2.0 §2.2.8: in initialisation mode the knowns are the inputs and the exact
+        // parameters. An output's initial value depends on the inputs its `dependencies`
+        // name and on every parameter (they all go into `Model::new`); an undeclared output
+        // depends on every known, which an absent attribute says.
+        let parameters: Vec<usize> = vars
+            .iter()
+            .enumerate()
+            .filter(|(_, v)| v.causality == Causality::Parameter)
+            .map(|(i, _)| i + 1)
+            .collect();
         let _ = writeln!(w, "    <InitialUnknowns>");
-        for i in initial_unknowns {
-            let _ = writeln!(w, r#"      <Unknown index="{i}"/>"#);
+        for (i, v) in initial_unknowns {
+            let deps = match (v.causality, v.dependencies) {
+                (Causality::Output, None) => String::new(),
+                (_, names) => {
+                    let mut idx = input_indices(vars, names.unwrap_or(&[]));
+                    idx.extend(&parameters);
+                    idx.sort_unstable();
+                    dependencies_attr(&idx)
+                }
+            };
+            let _ = writeln!(w, r#"      <Unknown index="{}"{deps}/>"#, i + 1);
         }
         let _ = writeln!(w, "    </InitialUnknowns>");
     }
     let _ = writeln!(w, "  </ModelStructure>");
     let _ = writeln!(w, "</fmiModelDescription>");
     Ok(x)
+}
+
+/// The 1-based indices of the variables named in `names`, sorted, without repeats.
+fn input_indices(vars: &[Variable], names: &[&str]) -> Vec<usize> {
+    let mut idx: Vec<usize> = names
+        .iter()
+        .filter_map(|n| vars.iter().position(|v| v.name == *n).map(|i| i + 1))
+        .collect();
+    idx.sort_unstable();
+    idx.dedup();
+    idx
+}
+
+/// ` dependencies="1 2 3"` (empty list: no dependency).
+fn dependencies_attr(idx: &[usize]) -> String {
+    let list: Vec<String> = idx.iter().map(|i| i.to_string()).collect();
+    format!(r#" dependencies="{}""#, list.join(" "))
 }
 
 /// FMI 2.0 §2.2.8: outputs with initial approx/calculated and every calculated parameter.

@@ -18,10 +18,9 @@
 #![warn(missing_docs)]
 
 pub mod camera;
-mod clock;
 pub mod robot;
 
-pub use clock::{TickClock, exact_fraction};
+pub use fmu_kit::{TickClock, exact_fraction};
 
 use fmu_kit::{ModelError, Values};
 

@@ -7,7 +7,7 @@
 //!   and, before the first step, P_meas); the reference of the previous segment at t_k,
 //!   `p_ref[1..3]` (m), `v_ref[1..3]` (m/s), which the visual controller reads (depend on P_meas
 //!   only, through the initial reference).
-//! - Periodic: `period` T (s, default 1/120 = `T_VISUAL`; fmi2DoStep accepts only that step).
+//! - Periodic: `period` T (s, default 1/120 = `T_VISUAL`; its own tick clock; any communication step, fmu-kit).
 //!
 //! Initialise (§5): the reference is at rest at P_meas. Output at t_k, with S the segment in
 //! force before t_k: `(p_ref, v_ref) = S(t_k)`, and the new segment from `(p_i, v_i) = S(t_k)`
@@ -90,7 +90,8 @@ impl Model for TrajectoryPlanner {
         NUM,
         DEN,
     )
-    .stop_time(1.0);
+    .stop_time(1.0)
+    .period_parameter("period");
 
     #[rustfmt::skip]
     const VARIABLES: &'static [Variable] = &[
@@ -98,7 +99,7 @@ impl Model for TrajectoryPlanner {
         Variable::real("a_lim", A_LIM).parameter().start(20.0).unit("m/s2").desc("Acceleration limit per axis MAS (> 0)"),
         Variable::real("j_lim", J_LIM).parameter().start(8000.0).unit("m/s3").desc("Jerk limit per axis MJS (> 0)"),
         Variable::boolean("isotropic", ISOTROPIC).parameter().start_bool(false).desc("Scale the three a_m by one factor (keeps the direction) instead of Fig. 8 per axis"),
-        Variable::real("period", PERIOD).parameter().start(T_VISUAL).unit("s").desc("Planner period T (> 0), the segment duration; the only accepted step size"),
+        Variable::real("period", PERIOD).parameter().start(T_VISUAL).unit("s").desc("Planner period T (> 0), the segment duration; it samples on this clock whatever the communication step"),
         Variable::real("p_f[1]", P_F[0]).input().start(0.0).unit("m").desc("Target x from the visual controller"),
         Variable::real("p_f[2]", P_F[1]).input().start(0.0).unit("m").desc("Target y"),
         Variable::real("p_f[3]", P_F[2]).input().start(-0.75).unit("m").desc("Target z"),

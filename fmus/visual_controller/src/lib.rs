@@ -8,7 +8,7 @@
 //! - Outputs at t_k (direct feedthrough): `p_f[1..3]` the planner target (m), `u_cmd[1..3]` the
 //!   camera velocity command (m/s), `status` (code below) and `hold` depend on every input;
 //!   `n` (λ = 1/(nT)) and `e_hat[1..3]` (m, 0 without an estimate) on the frame and theta only.
-//! - Periodic: `period` T (s, default 1/120; fmi2DoStep accepts only that step). `^W R_C` = diag(1, −1, −1); the robot (H … r_b, eps_s, eps_N,
+//! - Periodic: `period` T (s, default 1/120; its own tick clock; any communication step, fmu-kit). `^W R_C` = diag(1, −1, −1); the robot (H … r_b, eps_s, eps_N,
 //!   kappa_max) and the camera (f … offset) have the names and defaults of delta_robot and camera.
 //!
 //! Output equations (`models::visual_control::VisualController::step`): `^W p_C(t_k) = FK(θ) +
@@ -253,7 +253,8 @@ impl Model for VisualControllerFmu {
         1,
         120,
     )
-    .stop_time(1.0);
+    .stop_time(1.0)
+    .period_parameter("period");
 
     #[rustfmt::skip]
     const VARIABLES: &'static [Variable] = fmu_support::variables![
@@ -279,7 +280,7 @@ impl Model for VisualControllerFmu {
         Variable::real("workspace_radius", WS[0]).parameter().start(0.30).unit("m").desc("Workspace cylinder radius (physics.md §2.1)"),
         Variable::real("workspace_z_min", WS[1]).parameter().start(-0.95).unit("m").desc("Workspace lowest z"),
         Variable::real("workspace_z_max", WS[2]).parameter().start(-0.55).unit("m").desc("Workspace highest z"),
-        Variable::real("period", PERIOD).parameter().start(1.0 / 120.0).unit("s").desc("Visual period T (> 0); the only accepted step size"),
+        Variable::real("period", PERIOD).parameter().start(1.0 / 120.0).unit("s").desc("Visual period T (> 0); it samples on this clock whatever the communication step"),
         Variable::real("u", U).input().start(0.0).unit("px").desc("Released frame: column of the ball centre"),
         Variable::real("v", V).input().start(0.0).unit("px").desc("Released frame: row of the ball centre"),
         Variable::real("d", D).input().start(0.0).unit("px").desc("Released frame: apparent diameter"),
