@@ -296,16 +296,20 @@ fn run(args: &RunArgs) -> Result<(), Failure> {
     if let Some(bar) = &bar {
         bar.finish_and_clear();
     }
-    if let Err(e) = result {
+    let stats = result.map_err(|e| {
         // Unit, recorder and setup failures all mean the simulation did not complete.
-        return Err(Failure {
+        Failure {
             code: 1,
             message: format!(
                 "{}: simulation failed: {e} (results so far are in `{}`)",
                 file.display(),
                 args.out.display()
             ),
-        });
+        }
+    })?;
+    // An FMU that asked to end the run ended it cleanly: one warning line each.
+    for t in &stats.terminations {
+        eprintln!("mrsim: warning: {}: {t}", file.display());
     }
     if let Some(png) = &args.plot {
         if let Some(patterns) = args.plot_signals.as_deref().map(split_signals) {

@@ -8,7 +8,9 @@
 //!
 //! * request: opcode `u8`, then its arguments (`u32` count, `u32` value references, values);
 //! * reply: `0` then the values read, or `1` then the error: function `str`, time `f64`,
-//!   status `u8`, message `str` (`str` = `u32` length + UTF-8 bytes);
+//!   status `u8`, message `str` (`str` = `u32` length + UTF-8 bytes); a `do_step` reply `0`
+//!   carries one byte more, `0` done or `1` terminated by the FMU followed by its
+//!   fmi2LastSuccessfulTime `f64` (NaN when unknown);
 //! * first of all the host sends one reply to "instantiate": `0`, or `1` and the message.
 //!
 //! [`IsolatedUnit`] is the parent's side. A host that dies (EOF on its stdout, broken pipe)
@@ -29,7 +31,7 @@ use tempfile::TempDir;
 use crate::fmu::{Fmu, FmuUnit, Limits};
 use crate::load::{self, Loaded, ParamOverride};
 use crate::system::Value;
-use crate::unit::{Status, Unit, UnitError};
+use crate::unit::{Status, Stepped, Unit, UnitError};
 
 /// The hidden subcommand that hosts one FMU instance.
 pub const HOST_COMMAND: &str = "__unit-host";
@@ -38,7 +40,7 @@ pub const HOST_COMMAND: &str = "__unit-host";
 const EXIT_GRACE: Duration = Duration::from_secs(5);
 
 /// FMI function names a reply may carry (UnitError wants a `&'static str`).
-const FUNCTIONS: [&str; 14] = [
+const FUNCTIONS: [&str; 16] = [
     "fmi2SetupExperiment",
     "fmi2EnterInitializationMode",
     "fmi2ExitInitializationMode",
@@ -49,6 +51,8 @@ const FUNCTIONS: [&str; 14] = [
     "fmi2GetBoolean",
     "fmi2SetBoolean",
     "fmi2DoStep",
+    "fmi2GetBooleanStatus",
+    "fmi2GetRealStatus",
     "fmi2Terminate",
     "fmi2SetString",
     "fmi2Instantiate",
@@ -231,7 +235,16 @@ fn serve(unit: &mut FmuUnit, opcode: u8, r: &mut impl Read, w: &mut impl Write) 
         op::TERMINATE => unit.terminate(),
         op::DO_STEP => {
             let (t, h) = (get_f64(r)?, get_f64(r)?);
-            unit.do_step(t, h)
+            return match unit.do_step(t, h) {
+                Ok(Stepped::Done) => w.write_all(&[0, 0]),
+                Ok(Stepped::Terminated {
+                    last_successful_time,
+                }) => {
+                    w.write_all(&[0, 1])?;
+                    put_f64(w, last_successful_time.unwrap_or(f64::NAN))
+                }
+                Err(e) => reply_err(w, &e),
+            };
         }
         op::GET_REAL => {
             let vrs = get_vrs(r)?;
@@ -557,10 +570,18 @@ impl Unit for IsolatedUnit {
             values.iter().try_for_each(|&x| w.write_all(&[u8::from(x)]))
         })
     }
-    fn do_step(&mut self, t: f64, h: f64) -> Result<(), UnitError> {
+    fn do_step(&mut self, t: f64, h: f64) -> Result<Stepped, UnitError> {
         self.call("fmi2DoStep", op::DO_STEP, |w| {
             put_f64(w, t)?;
             put_f64(w, h)
+        })?;
+        // `values` returns exactly the count asked for.
+        if self.values::<1>("fmi2DoStep", 1)?[0] == [0] {
+            return Ok(Stepped::Done);
+        }
+        let last = f64::from_le_bytes(self.values::<8>("fmi2DoStep", 1)?[0]);
+        Ok(Stepped::Terminated {
+            last_successful_time: last.is_finite().then_some(last),
         })
     }
     fn terminate(&mut self) -> Result<(), UnitError> {

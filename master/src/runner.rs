@@ -4,13 +4,20 @@
 //! Every buffer (value references, values, source slots) is built once in [`Runner::new`];
 //! an event only copies values between them and calls the units, so the hot loop does not
 //! allocate.
+//!
+//! An instant's row is recorded after its exchange (steps 1-3) and before its steps, so a step
+//! that fails from t keeps the row at t. An FMU that ends its step with fmi2Discard and
+//! fmi2Terminated = true ([`Stepped::Terminated`]) moves the run's end to the end of that step
+//! when its fmi2LastSuccessfulTime says it completed the step, else to t: the other components
+//! run on to the end (continuous ones step exactly to it), the terminated one is held and gets
+//! no more inputs or steps, and the end gets a row, as a stop time does ([`Termination`]).
 
 use std::time::{Duration, Instant};
 
 use crate::recorder::{RecordError, Recorder, Signal, Source};
 use crate::schedule::{Algorithm, Schedule};
 use crate::system::{System, Value, VarType};
-use crate::unit::{Status, Unit, UnitError};
+use crate::unit::{Status, Stepped, Unit, UnitError};
 
 /// Why a run stopped early.
 #[derive(Debug, thiserror::Error)]
@@ -86,7 +93,7 @@ pub struct RunOptions<'a> {
 }
 
 /// What a finished run did.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+#[derive(Debug, Clone, PartialEq, Default)]
 pub struct RunStats {
     /// Event instants visited.
     pub events: u64,
@@ -94,6 +101,58 @@ pub struct RunStats {
     pub steps: u64,
     /// Rows recorded.
     pub samples: u64,
+    /// FMUs that asked to end the run, in the order they did; empty when it ran to the stop.
+    pub terminations: Vec<Termination>,
+}
+
+/// An FMU asked to end the simulation: its fmi2DoStep from `step_start` to `step_end`
+/// returned fmi2Discard and fmi2GetBooleanStatus(fmi2Terminated) said true.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Termination {
+    /// Component name.
+    pub component: String,
+    /// Start of the step, s.
+    pub step_start: f64,
+    /// End of the step as asked, s.
+    pub step_end: f64,
+    /// fmi2GetRealStatus(fmi2LastSuccessfulTime), if the FMU gave one.
+    pub last_successful_time: Option<f64>,
+    /// Where this request put the end of the run, s: `step_end` when the FMU completed the
+    /// step (see [`completed_step`]), else `step_start`.
+    pub end: f64,
+}
+
+impl std::fmt::Display for Termination {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(
+            f,
+            "component `{}` asked to terminate the simulation: fmi2DoStep from t = {} s to {} s \
+             returned fmi2Discard with fmi2Terminated = true (",
+            self.component, self.step_start, self.step_end
+        )?;
+        match self.last_successful_time {
+            Some(ts) if self.end == self.step_end => write!(f, "fmi2LastSuccessfulTime = {ts} s")?,
+            Some(ts) => write!(
+                f,
+                "fmi2LastSuccessfulTime = {ts} s, short of the step's end, so its last complete \
+                 instant is t = {} s",
+                self.end
+            )?,
+            None => write!(
+                f,
+                "no fmi2LastSuccessfulTime, so its last complete instant is t = {} s",
+                self.end
+            )?,
+        }
+        write!(f, "); the run ends at t = {} s", self.end)
+    }
+}
+
+/// Whether an FMU that reports `last_successful_time` completed its step to `step_end` (of
+/// length `h`): equal up to float round-off (a billionth of the step, or 8 ulp of the time).
+pub fn completed_step(last_successful_time: Option<f64>, step_end: f64, h: f64) -> bool {
+    let eps = 1e-9 * h + 8.0 * f64::EPSILON * step_end.abs();
+    last_successful_time.is_some_and(|ts| ts >= step_end - eps)
 }
 
 /// Values of one type moved into a unit in one call: value references, values, and for each
@@ -241,6 +300,8 @@ pub struct Runner<'s> {
     next: Vec<u64>,
     /// Per component: its period in ticks (`None`: continuous) and that period in s.
     period: Vec<Option<(u64, f64)>>,
+    /// The run's last tick: the schedule's stop, or earlier when an FMU asked to terminate.
+    stop: u64,
     stats: RunStats,
 }
 
@@ -415,6 +476,7 @@ impl<'s> Runner<'s> {
                 .map(|p| p.map(|p| (p, schedule.duration(p))))
                 .collect(),
             is_active: vec![false; system.components.len()],
+            stop: schedule.stop_ticks,
             stats: RunStats::default(),
         }
     }
@@ -456,9 +518,9 @@ impl<'s> Runner<'s> {
         let sched = self.schedule;
         let wall0 = Instant::now();
         let total = sched.stop_ticks as f64;
-        let stop = sched.stop_ticks;
         // Every component takes part at tick 0; the output grid's next point.
         self.next.iter_mut().for_each(|n| *n = 0);
+        self.stop = sched.stop_ticks;
         let mut next_output = 0u64;
         let mut k = 0u64;
         loop {
@@ -470,40 +532,47 @@ impl<'s> Runner<'s> {
                     std::thread::sleep(ahead);
                 }
             }
-            match sched.algorithm {
-                Algorithm::SampleHold => self.sample_hold(units, k, t)?,
-                Algorithm::Jacobi => self.jacobi(units, k, t)?,
-            }
+            // 1.-3.: the exchange at t; 5. the row at t (before the steps: a step that fails
+            // from t leaves the row at t complete on disk); 4. the steps.
+            self.exchange(units, k, t)?;
             self.stats.events += 1;
             // `Schedule::is_output`, incrementally.
             let on_grid = k == next_output;
             if on_grid {
                 next_output = next_output.saturating_add(sched.output_ticks);
             }
-            if on_grid || k == stop {
-                debug_assert!(sched.is_output(k));
+            if on_grid || k == self.stop {
+                debug_assert!(sched.is_output(k) || k == self.stop);
                 self.record(recorder, t)?;
                 if let Some(p) = options.progress.as_mut() {
                     p(t, k as f64 / total);
                 }
             }
-            // `Schedule::next_event`: every point of every grid is some component's next
-            // point or the output grid's, and the stop is always an event.
-            if k >= stop {
+            if k >= self.stop {
                 break;
             }
+            self.step_active(units, k, t)?;
+            if self.stop == k {
+                // An FMU terminated without completing its step from t: t is the end.
+                if !on_grid {
+                    self.record(recorder, t)?;
+                }
+                break;
+            }
+            // `Schedule::next_event`: every point of every grid is some component's next
+            // point or the output grid's, and the stop is always an event.
             let next = self
                 .next
                 .iter()
-                .fold(next_output.min(stop), |m, &n| m.min(n));
-            debug_assert_eq!(Some(next), sched.next_event(k));
+                .fold(next_output.min(self.stop), |m, &n| m.min(n));
+            debug_assert_eq!(Some(next), sched.next_event(k).map(|n| n.min(self.stop)));
             k = next;
         }
-        let t = sched.time(sched.stop_ticks);
+        let t = sched.time(self.stop);
         for (unit, c) in units.iter_mut().zip(&self.comps) {
             unit.terminate().map_err(|e| at(e, &c.name, t))?;
         }
-        Ok(self.stats)
+        Ok(std::mem::take(&mut self.stats))
     }
 
     /// Parameters, enter initialisation, outputs propagated in visit order (steps 1 and 3 at
@@ -611,9 +680,10 @@ impl<'s> Runner<'s> {
         self.active.clear();
         for &c in &sched.order {
             // The same as `sched.takes_part(c, k)`: events visit every tick at which some
-            // component takes part, so c's next point is never skipped.
+            // component takes part, so c's next point is never skipped (an end moved by a
+            // terminating FMU is a point of every continuous component, as the stop is).
             let on = self.next[c] == k;
-            debug_assert_eq!(on, sched.takes_part(c, k));
+            debug_assert!(on == sched.takes_part(c, k) || k == self.stop);
             self.is_active[c] = on;
             if on {
                 self.active.push(c);
@@ -654,24 +724,20 @@ impl<'s> Runner<'s> {
         Ok(())
     }
 
-    /// One instant of sample-and-hold (architecture.md, steps 1-4).
-    fn sample_hold(&mut self, units: &mut [Box<dyn Unit>], k: u64, t: f64) -> Result<(), RunError> {
+    /// Steps 1-3 of one instant: who takes part, their outputs (sample-and-hold: in
+    /// feedthrough order, an output read after the inputs it depends on; jacobi: all outputs
+    /// as they are), then every input set from the final values at t.
+    fn exchange(&mut self, units: &mut [Box<dyn Unit>], k: u64, t: f64) -> Result<(), RunError> {
         self.collect_active(k);
-        // 1. outputs, in feedthrough order: an output is read after the inputs it depends on.
-        self.visit(units, t)?;
-        // 3. inputs from the final values at t; 4. step.
-        self.set_all_inputs(units, t)?;
-        self.step_active(units, k, t)
-    }
-
-    /// One instant of jacobi: all outputs, then all inputs, then all steps.
-    fn jacobi(&mut self, units: &mut [Box<dyn Unit>], k: u64, t: f64) -> Result<(), RunError> {
-        self.collect_active(k);
-        for n in 0..self.active.len() {
-            self.read_outputs(units, self.active[n], t)?;
+        match self.schedule.algorithm {
+            Algorithm::SampleHold => self.visit(units, t)?,
+            Algorithm::Jacobi => {
+                for n in 0..self.active.len() {
+                    self.read_outputs(units, self.active[n], t)?;
+                }
+            }
         }
-        self.set_all_inputs(units, t)?;
-        self.step_active(units, k, t)
+        self.set_all_inputs(units, t)
     }
 
     fn set_all_inputs(&mut self, units: &mut [Box<dyn Unit>], t: f64) -> Result<(), RunError> {
@@ -685,31 +751,71 @@ impl<'s> Runner<'s> {
     }
 
     /// Steps each active component to its next communication point (periodic: one period;
-    /// continuous: the next event it takes part in); none steps beyond the stop.
+    /// continuous: the next event it takes part in, or the run's end if that is sooner); none
+    /// steps beyond the run's end. A component that asks to terminate is [`Self::halt`]ed.
     fn step_active(&mut self, units: &mut [Box<dyn Unit>], k: u64, t: f64) -> Result<(), RunError> {
         let sched = self.schedule;
-        for &i in &self.active {
+        for n in 0..self.active.len() {
+            let i = self.active[n];
             let (next, h) = match self.period[i] {
                 // Active, so k is a multiple of p: `next_part` without the division, and the
                 // step is one period (a saturated `next` lies beyond the stop).
                 Some((p, h)) => (k.saturating_add(p), h),
                 None => {
-                    let next = sched.next_part(i, k);
+                    let next = sched.next_part(i, k).min(self.stop);
                     (next, sched.duration(next.saturating_sub(k)))
                 }
             };
-            debug_assert_eq!(next, sched.next_part(i, k));
+            debug_assert_eq!(next, sched.next_part(i, k).min(next));
             self.next[i] = next;
-            if next > sched.stop_ticks {
+            if next > self.stop {
                 continue;
             }
             debug_assert_eq!(h.to_bits(), sched.duration(next - k).to_bits());
-            units[i]
+            let stepped = units[i]
                 .do_step(t, h)
                 .map_err(|e| at(e, &self.comps[i].name, t))?;
             self.stats.steps += 1;
+            if let Stepped::Terminated {
+                last_successful_time,
+            } = stepped
+            {
+                self.halt(i, k, next, last_successful_time);
+            }
         }
         Ok(())
+    }
+
+    /// Component `i` asked to terminate in its step from tick `k` to `next`: the run now ends
+    /// at `next` if it completed that step, else at `k` (or earlier, if another one asked
+    /// first). Its input batches are emptied, so `Inputs::set` skips it while the values last
+    /// set stay recordable: after fmi2Discard the FMU takes only getters and fmi2Terminate.
+    #[cold]
+    fn halt(&mut self, i: usize, k: u64, next: u64, last_successful_time: Option<f64>) {
+        let sched = self.schedule;
+        let (t, t_end) = (sched.time(k), sched.time(next));
+        let end = if completed_step(last_successful_time, t_end, sched.duration(next - k)) {
+            next
+        } else {
+            k
+        };
+        self.stop = self.stop.min(end);
+        let clear = |b: &mut Inputs| {
+            b.real.vrs.clear();
+            b.int.vrs.clear();
+            b.boolean.vrs.clear();
+        };
+        clear(&mut self.comps[i].all);
+        for v in self.visits.iter_mut().filter(|v| v.component == i) {
+            clear(&mut v.inputs);
+        }
+        self.stats.terminations.push(Termination {
+            component: self.comps[i].name.clone(),
+            step_start: t,
+            step_end: t_end,
+            last_successful_time,
+            end: sched.time(end),
+        });
     }
 
     fn record(&mut self, recorder: &mut dyn Recorder, t: f64) -> Result<(), RunError> {
@@ -750,14 +856,16 @@ mod tests {
     use std::rc::Rc;
 
     type Outputs = Box<dyn Fn(&[f64], &[f64]) -> Vec<f64>>;
-    type Step = Box<dyn FnMut(f64, f64, &[f64], &mut [f64]) -> Result<(), String>>;
+    type Step = Box<dyn FnMut(f64, f64, &[f64], &mut [f64]) -> Result<Stepped, String>>;
     /// Calls seen by every mock: (component, function, t, h, inputs at the call).
     type Log = Rc<RefCell<Vec<(String, &'static str, f64, f64, Vec<f64>)>>>;
 
     /// Inputs are vr 0.., outputs vr 100..; `outputs(u, x)` is evaluated at every get, so an
-    /// output that reads `u` has direct feedthrough.
+    /// output that reads `u` has direct feedthrough. After its step returned
+    /// `Stepped::Terminated` it refuses steps and inputs, as an FMU in stepFailed does.
     struct Mock {
         name: String,
+        terminated: bool,
         u: Vec<f64>,
         x: Vec<f64>,
         outputs: Outputs,
@@ -796,6 +904,9 @@ mod tests {
             Ok(())
         }
         fn set_real(&mut self, vrs: &[u32], values: &[f64]) -> Result<(), UnitError> {
+            if self.terminated {
+                return Err(self.err("fmi2SetReal", f64::NAN, "after termination".into()));
+            }
             for (&vr, &v) in vrs.iter().zip(values) {
                 match vr {
                     0..100 => self.u[vr as usize] = v,
@@ -817,11 +928,16 @@ mod tests {
         fn set_boolean(&mut self, _: &[u32], _: &[bool]) -> Result<(), UnitError> {
             Ok(())
         }
-        fn do_step(&mut self, t: f64, h: f64) -> Result<(), UnitError> {
+        fn do_step(&mut self, t: f64, h: f64) -> Result<Stepped, UnitError> {
+            if self.terminated {
+                return Err(self.err("fmi2DoStep", t, "after termination".into()));
+            }
             self.log
                 .borrow_mut()
                 .push((self.name.clone(), "fmi2DoStep", t, h, self.u.clone()));
-            (self.step)(t, h, &self.u, &mut self.x).map_err(|m| self.err("fmi2DoStep", t, m))
+            let r = (self.step)(t, h, &self.u, &mut self.x);
+            self.terminated = matches!(r, Ok(Stepped::Terminated { .. }));
+            r.map_err(|m| self.err("fmi2DoStep", t, m))
         }
         fn terminate(&mut self) -> Result<(), UnitError> {
             Ok(())
@@ -869,6 +985,7 @@ mod tests {
             });
             units.push(Box::new(Mock {
                 name: s.name.into(),
+                terminated: false,
                 u: vec![0.0; s.inputs],
                 x: s.x0,
                 outputs: s.outputs,
@@ -904,7 +1021,7 @@ mod tests {
             outputs: Box::new(|_, x| vec![x[0]]),
             step: Box::new(|t, h, _, x| {
                 x[0] = t + h;
-                Ok(())
+                Ok(Stepped::Done)
             }),
         }
     }
@@ -939,7 +1056,7 @@ mod tests {
             outputs: Box::new(|_, x| vec![x[0]]),
             step: Box::new(|_, h, u, x| {
                 x[0] += h * u[0];
-                Ok(())
+                Ok(Stepped::Done)
             }),
         };
         let (sys, mut units) = build(
@@ -979,7 +1096,7 @@ mod tests {
             outputs: Box::new(|_, x| vec![x[0]]),
             step: Box::new(|_, _, _, x| {
                 x[0] += 1.0;
-                Ok(())
+                Ok(Stepped::Done)
             }),
         };
         let (sys, mut units) = build(
@@ -1017,13 +1134,13 @@ mod tests {
             deps: vec![Some(vec![0])],
             x0: vec![],
             outputs: Box::new(|u, _| vec![2.0 * u[0]]),
-            step: Box::new(|_, _, _, _| Ok(())),
+            step: Box::new(|_, _, _, _| Ok(Stepped::Done)),
         };
         let mut a = clock("a", Rate::Periodic(r(1, 10)));
         a.x0 = vec![5.0];
         a.step = Box::new(|t, h, _, x| {
             x[0] = 5.0 + t + h;
-            Ok(())
+            Ok(Stepped::Done)
         });
         // Listed b first so the file order is not the visit order.
         build(vec![double, a], &[((1, 0), (0, 0))], log)
@@ -1068,7 +1185,7 @@ mod tests {
     }
 
     #[test]
-    fn failure_at_0_3_keeps_the_rows_before_it() {
+    fn failure_in_the_step_from_0_3_keeps_the_rows_through_0_3() {
         let log = Log::default();
         let mut a = clock("a", Rate::Periodic(r(1, 10)));
         a.step = Box::new(|t, h, _, x| {
@@ -1076,7 +1193,7 @@ mod tests {
                 return Err("diverged".into());
             }
             x[0] = t + h;
-            Ok(())
+            Ok(Stepped::Done)
         });
         let (sys, mut units) = build(vec![a], &[], &log);
         let (e, rec) = *run_mem(
@@ -1088,7 +1205,8 @@ mod tests {
         )
         .unwrap_err();
         assert!(rec.finished);
-        assert_eq!(rec.time, vec![0.0, 0.1, 0.2]);
+        // The row at 0.3 was complete before the step from 0.3 failed.
+        assert_eq!(rec.time, vec![0.0, 0.1, 0.2, 0.3]);
         let RunError::Unit(u) = &e else { panic!("{e}") };
         assert_eq!(
             (u.component.as_str(), u.function, u.time),
@@ -1096,7 +1214,7 @@ mod tests {
         );
         assert!(e.to_string().contains("diverged"), "{e}");
 
-        // The same to a CSV file: header and three complete rows on disk.
+        // The same to a CSV file: header and four complete rows on disk.
         let (sys, mut units) = build(
             vec![{
                 let mut a = clock("a", Rate::Periodic(r(1, 10)));
@@ -1105,7 +1223,7 @@ mod tests {
                         return Err("diverged".into());
                     }
                     x[0] = t + h;
-                    Ok(())
+                    Ok(Stepped::Done)
                 });
                 a
             }],
@@ -1123,7 +1241,10 @@ mod tests {
             Runner::new(&sys, &sched, &signals).run(&mut units, &mut csv, RunOptions::default());
         assert!(res.is_err());
         let text = std::fs::read_to_string(&path).unwrap();
-        assert_eq!(text, "time,a.y0\n0,0\n0.1,0.1\n0.2,0.2\n");
+        assert_eq!(
+            text,
+            "time,a.y0\n0,0\n0.1,0.1\n0.2,0.2\n0.3,0.30000000000000004\n"
+        );
         std::fs::remove_dir_all(&dir).unwrap();
     }
 
@@ -1140,7 +1261,7 @@ mod tests {
             outputs: Box::new(|_, x| vec![x[0]]),
             step: Box::new(|_, h, u, x| {
                 x[0] += h * u[0];
-                Ok(())
+                Ok(Stepped::Done)
             }),
         };
         let (sys, mut units) = build(
@@ -1171,6 +1292,141 @@ mod tests {
         assert_eq!(lonely[4].to_bits(), (0.003f64 + 0.001).to_bits());
     }
 
+    /// a (1/10 s) asks to terminate in its step from 0.5 s and reports `last` as its
+    /// fmi2LastSuccessfulTime; b (continuous, fed by a) integrates a's output; c (1/4 s) has a
+    /// grid of its own.
+    fn terminating(last: Option<f64>, log: &Log) -> (System, Vec<Box<dyn Unit>>) {
+        let mut a = clock("a", Rate::Periodic(r(1, 10)));
+        a.step = Box::new(move |t, h, _, x| {
+            x[0] = t + h;
+            Ok(if t >= 0.5 - 1e-12 {
+                Stepped::Terminated {
+                    last_successful_time: last,
+                }
+            } else {
+                Stepped::Done
+            })
+        });
+        let b = Spec {
+            name: "b",
+            rate: Rate::Continuous,
+            inputs: 1,
+            deps: vec![Some(vec![])],
+            x0: vec![0.0],
+            outputs: Box::new(|_, x| vec![x[0]]),
+            step: Box::new(|_, h, u, x| {
+                x[0] += h * u[0];
+                Ok(Stepped::Done)
+            }),
+        };
+        build(
+            vec![a, b, clock("c", Rate::Periodic(r(1, 4)))],
+            &[((0, 0), (1, 0))],
+            log,
+        )
+    }
+
+    #[test]
+    fn an_fmu_that_terminates_after_completing_its_step_ends_the_run_at_the_step_end() {
+        for alg in [Algorithm::SampleHold, Algorithm::Jacobi] {
+            let log = Log::default();
+            let (sys, mut units) = terminating(Some(0.6), &log);
+            let sched = Schedule::new(&sys, r(1, 10), Rational::integer(1), alg).unwrap();
+            let signals = select_signals(&sys, &[]).unwrap();
+            let mut rec = MemoryRecorder::default();
+            let stats = Runner::new(&sys, &sched, &signals)
+                .run(&mut units, &mut rec, RunOptions::default())
+                .unwrap();
+            let tenths: Vec<f64> = (0..=6).map(|n| n as f64 / 10.0).collect();
+            assert!(rec.finished);
+            assert_eq!(
+                rec.time, tenths,
+                "{alg:?}: every row through the step's end"
+            );
+            let a = rec.column("a.y0").unwrap();
+            assert!(
+                a.iter().zip(&tenths).all(|(y, t)| (y - t).abs() < 1e-12),
+                "{a:?}"
+            );
+            // c is held from its last point (0.5 s) at the end.
+            assert_eq!(rec.column("c.y0").unwrap()[6], 0.5, "{alg:?}");
+            if alg == Algorithm::SampleHold {
+                // b (forward Euler of a's output, resolved within each instant) reached 0.6 s.
+                let b = rec.column("b.y0").unwrap()[6];
+                assert!((b - 0.15).abs() < 1e-12, "{b}");
+            }
+            let [term] = stats.terminations.as_slice() else {
+                panic!("{:?}", stats.terminations)
+            };
+            assert_eq!(
+                (
+                    term.component.as_str(),
+                    term.step_start,
+                    term.step_end,
+                    term.end
+                ),
+                ("a", 0.5, 0.6, 0.6)
+            );
+            let text = term.to_string();
+            for w in [
+                "component `a` asked to terminate",
+                "fmi2DoStep from t = 0.5 s to 0.6 s",
+                "fmi2Terminated = true",
+                "fmi2LastSuccessfulTime = 0.6 s",
+                "the run ends at t = 0.6 s",
+            ] {
+                assert!(text.contains(w), "`{w}` missing from: {text}");
+            }
+            // No step starts at or after the end; a got no call after its request (the mock
+            // refuses them).
+            assert!(log.borrow().iter().all(|e| e.2 < 0.6 - 1e-12));
+            assert_eq!(log.borrow().iter().filter(|e| e.0 == "a").count(), 6);
+        }
+    }
+
+    #[test]
+    fn an_fmu_that_terminates_short_of_its_step_end_ends_the_run_at_the_step_start() {
+        for (last, interval, rows) in [
+            (Some(0.55), r(1, 10), vec![0.0, 0.1, 0.2, 0.3, 0.4, 0.5]),
+            (None, r(1, 10), vec![0.0, 0.1, 0.2, 0.3, 0.4, 0.5]),
+            // 0.5 s is off the output grid: the end gets a row, as a stop time does.
+            (None, r(1, 5), vec![0.0, 0.2, 0.4, 0.5]),
+            (Some(0.6), r(1, 5), vec![0.0, 0.2, 0.4, 0.6]),
+        ] {
+            let log = Log::default();
+            let (sys, mut units) = terminating(last, &log);
+            let sched =
+                Schedule::new(&sys, interval, Rational::integer(1), Algorithm::SampleHold).unwrap();
+            let mut rec = MemoryRecorder::default();
+            let stats = Runner::new(&sys, &sched, &select_signals(&sys, &[]).unwrap())
+                .run(&mut units, &mut rec, RunOptions::default())
+                .unwrap();
+            assert_eq!(rec.time, rows, "last = {last:?}, interval {interval}");
+            let end = *rows.last().unwrap();
+            assert_eq!(stats.terminations[0].end, end);
+            let text = stats.terminations[0].to_string();
+            assert!(
+                text.ends_with(&format!("the run ends at t = {end} s")),
+                "{text}"
+            );
+            if end == 0.5 {
+                assert!(
+                    text.contains("last complete instant is t = 0.5 s"),
+                    "{text}"
+                );
+            }
+        }
+    }
+
+    #[test]
+    fn completed_step_allows_round_off_only() {
+        assert!(completed_step(Some(9.0), 9.0, 0.2));
+        assert!(completed_step(Some(9.0 - 1e-15), 9.0, 0.2));
+        assert!(completed_step(Some(9.1), 9.0, 0.2));
+        assert!(!completed_step(Some(8.99), 9.0, 0.2));
+        assert!(!completed_step(None, 9.0, 0.2));
+    }
+
     #[test]
     fn parameters_are_set_before_initialisation_and_inputs_recordable() {
         let log = Log::default();
@@ -1189,7 +1445,8 @@ mod tests {
             RunStats {
                 events: 2,
                 steps: 1,
-                samples: 2
+                samples: 2,
+                terminations: vec![],
             }
         );
     }

@@ -31,7 +31,7 @@ pub struct Simulated {
     pub results: MemoryRecorder,
     /// Counts of events, steps and samples.
     pub stats: RunStats,
-    /// Warnings of the loader and the schedule.
+    /// Warnings of the loader and the schedule, and FMUs that asked to end the run.
     pub warnings: Vec<String>,
 }
 
@@ -60,6 +60,7 @@ pub fn simulate(path: &Path, options: &SimulateOptions) -> Result<Simulated, Str
         .map_err(|e| format!("{file}: simulation failed: {e}"))?;
     let mut warnings = loaded.warnings.clone();
     warnings.extend(schedule.warnings.iter().cloned());
+    warnings.extend(stats.terminations.iter().map(|t| format!("{file}: {t}")));
     Ok(Simulated {
         results,
         stats,

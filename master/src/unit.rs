@@ -49,8 +49,24 @@ pub struct UnitError {
     pub message: String,
 }
 
+/// How a `do_step` that did not fail ended.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Stepped {
+    /// fmi2OK or fmi2Warning: the FMU is at the end of the step.
+    Done,
+    /// fmi2Discard, then fmi2GetBooleanStatus(fmi2Terminated) = true: the FMU asks to end the
+    /// simulation (FMI 2.0 §4.2.3). `last_successful_time` is what
+    /// fmi2GetRealStatus(fmi2LastSuccessfulTime) said, `None` when the FMU does not export it, the
+    /// call failed or the value is not finite.
+    Terminated {
+        /// fmi2LastSuccessfulTime, s.
+        last_successful_time: Option<f64>,
+    },
+}
+
 /// One instantiated co-simulation unit. Every call returns `Ok` only for fmi2OK/fmi2Warning
-/// (warnings are logged by the implementation).
+/// (warnings are logged by the implementation), and `do_step` also for the fmi2Discard with
+/// which an FMU asks to terminate ([`Stepped::Terminated`]); any other fmi2Discard is an error.
 pub trait Unit {
     /// fmi2SetupExperiment + fmi2EnterInitializationMode.
     fn enter_initialization(&mut self, start: f64, stop: Option<f64>) -> Result<(), UnitError>;
@@ -69,7 +85,8 @@ pub trait Unit {
     /// fmi2SetBoolean.
     fn set_boolean(&mut self, vrs: &[u32], values: &[bool]) -> Result<(), UnitError>;
     /// fmi2DoStep from communication point `t` over `h` (noSetFMUStatePriorToCurrentPoint = true).
-    fn do_step(&mut self, t: f64, h: f64) -> Result<(), UnitError>;
+    /// After [`Stepped::Terminated`] only getters and `terminate` are called.
+    fn do_step(&mut self, t: f64, h: f64) -> Result<Stepped, UnitError>;
     /// fmi2Terminate.
     fn terminate(&mut self) -> Result<(), UnitError>;
 }

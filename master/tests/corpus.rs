@@ -219,8 +219,17 @@ struct Case {
     code: i32,
     /// Words the one `mrsim: error:` line must contain.
     words: &'static [&'static str],
-    /// The run started and failed at this time (s): the CSV must be complete and end before it.
-    fails_at: Option<f64>,
+    /// The run started and failed: the CSV must be complete and end where this says.
+    fails_at: Option<Until>,
+}
+
+/// Where the CSV of a failed run ends.
+#[derive(Clone, Copy)]
+enum Until {
+    /// Before this time (s): the failure was in the exchange at that instant (or at t = 0).
+    Before(f64),
+    /// At this time (s): the failure was in a step from that instant, whose row was complete.
+    Through(f64),
 }
 
 fn cases() -> Vec<Case> {
@@ -419,8 +428,9 @@ fn cases() -> Vec<Case> {
                 "fmi2DoStep",
                 "fmi2Discard",
                 "t = 0.3 s",
+                "does not export fmi2GetBooleanStatus, so mrsim takes it as not terminated",
             ],
-            fails_at: Some(0.3),
+            fails_at: Some(Until::Through(0.3)),
         },
         Case {
             name: "fmi2DoStep returns fmi2Error at t = 0.3 s",
@@ -434,7 +444,7 @@ fn cases() -> Vec<Case> {
                 "t = 0.3 s",
                 "solver diverged",
             ],
-            fails_at: Some(0.3),
+            fails_at: Some(Until::Through(0.3)),
         },
         Case {
             name: "fmi2DoStep returns fmi2Fatal at t = 0.3 s",
@@ -448,7 +458,7 @@ fn cases() -> Vec<Case> {
                 "t = 0.3 s",
                 "memory corrupted",
             ],
-            fails_at: Some(0.3),
+            fails_at: Some(Until::Through(0.3)),
         },
         Case {
             name: "an output turns NaN at t = 0.3 s",
@@ -462,7 +472,7 @@ fn cases() -> Vec<Case> {
                 "fmi2GetReal",
                 "t = 0.3 s",
             ],
-            fails_at: Some(0.3),
+            fails_at: Some(Until::Before(0.3)),
         },
         Case {
             name: "fmi2DoStep segfaults at t = 0.3 s, --isolate",
@@ -480,7 +490,7 @@ fn cases() -> Vec<Case> {
                 "SIGSEGV",
                 "t = 0.3 s",
             ],
-            fails_at: Some(0.3),
+            fails_at: Some(Until::Through(0.3)),
         },
         Case {
             name: "first_order panics in step 30 (debug_panic_at_step)",
@@ -498,7 +508,7 @@ fn cases() -> Vec<Case> {
                 "panic",
                 "t = 0.29 s",
             ],
-            fails_at: Some(0.29),
+            fails_at: Some(Until::Through(0.29)),
         },
         // --- .ssd ---
         Case {
@@ -598,7 +608,7 @@ fn cases() -> Vec<Case> {
             },
             code: 1,
             words: &["system.ssd", "component `a`", "T_c", "-1", "t = 0 s"],
-            fails_at: Some(0.0),
+            fails_at: Some(Until::Before(0.0)),
         },
         Case {
             name: "delta_robot m_p = -1",
@@ -622,7 +632,7 @@ fn cases() -> Vec<Case> {
                 "-1",
                 "t = 0 s",
             ],
-            fails_at: Some(0.0),
+            fails_at: Some(Until::Before(0.0)),
         },
         Case {
             name: "delta_robot b = 0",
@@ -645,7 +655,7 @@ fn cases() -> Vec<Case> {
                 "parameter b = 0",
                 "t = 0 s",
             ],
-            fails_at: Some(0.0),
+            fails_at: Some(Until::Before(0.0)),
         },
     ]
 }
@@ -695,8 +705,8 @@ fn run_mrsim(args: &[String], dir: &Path, tmp: &Path) -> Result<Outcome, String>
 }
 
 /// The CSV is complete: a header, rows that end in a newline and have every column, numeric
-/// times increasing and all before `fails_at`.
-fn check_csv(path: &Path, fails_at: f64) -> Result<usize, String> {
+/// times increasing and ending where `until` says.
+fn check_csv(path: &Path, until: Until) -> Result<usize, String> {
     let text = std::fs::read_to_string(path).map_err(|e| format!("{}: {e}", path.display()))?;
     if !text.ends_with('\n') {
         return Err("the CSV does not end with a complete row".into());
@@ -725,12 +735,15 @@ fn check_csv(path: &Path, fails_at: f64) -> Result<usize, String> {
         last = t;
         rows += 1;
     }
-    if rows > 0 && last >= fails_at - 1e-12 {
-        return Err(format!(
-            "last row at t = {last} s, not before the failure at {fails_at} s"
-        ));
+    match until {
+        Until::Before(t) if rows > 0 && last >= t - 1e-12 => Err(format!(
+            "last row at t = {last} s, not before the failure at {t} s"
+        )),
+        Until::Through(t) if (last - t).abs() > 1e-12 => Err(format!(
+            "last row at t = {last} s, not at {t} s, the instant whose step failed"
+        )),
+        _ => Ok(rows),
     }
-    Ok(rows)
 }
 
 /// Runs one case; Ok(None) when skipped.

@@ -158,8 +158,14 @@ fn status_policy_and_messages() {
     println!("{e}");
     assert_eq!(e.status, Status::Discard);
     assert!(
-        e.message.starts_with("long xxx") && e.message.ends_with("x end"),
+        e.message.starts_with("long xxx") && e.message.contains("x end; "),
         "long message kept whole"
+    );
+    assert!(
+        e.message.ends_with(
+            "the FMU does not export fmi2GetBooleanStatus, so mrsim takes it as not terminated"
+        ),
+        "{e}"
     );
     let e = u.do_step(0.25, 0.0625).expect_err("bad status");
     println!("{e}");

@@ -423,7 +423,7 @@ fn plot_and_param_override() {
 }
 
 #[test]
-fn a_failing_fmu_exits_1_and_keeps_the_rows_before_it() {
+fn a_failing_fmu_exits_1_and_keeps_the_rows_through_the_failing_instant() {
     let dir = workdir("fail");
     let text = ssd(
         &[
@@ -462,7 +462,8 @@ fn a_failing_fmu_exits_1_and_keeps_the_rows_before_it() {
     let text = std::fs::read_to_string(dir.join("results.csv")).unwrap();
     assert!(text.ends_with('\n'), "complete rows only");
     let csv = Csv::read(&dir.join("results.csv"));
-    assert_eq!(csv.rows.len(), 29, "rows 0 .. 0.28 s");
+    // The row at 0.29 s was complete before the step from it failed.
+    assert_eq!(csv.rows.len(), 30, "rows 0 .. 0.29 s");
     assert!(csv.rows.iter().all(|r| r.len() == 3));
-    assert_eq!(csv.col("time")[28], 0.28);
+    assert_eq!(csv.col("time")[29], 0.29);
 }

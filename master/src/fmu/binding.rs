@@ -3,7 +3,10 @@
 //!
 //! Status policy (FMI 2.0 §2.1.3): fmi2OK passes; fmi2Warning is printed and passes;
 //! fmi2Discard, fmi2Error, fmi2Fatal (and fmi2Pending, never requested) become a
-//! [`UnitError`] carrying the FMU's last logged message. After fmi2Error the instance only gets
+//! [`UnitError`] carrying the FMU's last logged message, except the fmi2Discard of fmi2DoStep
+//! after which fmi2GetBooleanStatus(fmi2Terminated) says true: that is the FMU asking to end the
+//! run ([`Stepped::Terminated`]). When fmi2GetBooleanStatus is not exported or does not return
+//! fmi2OK, the FMU is taken as not terminated and the error says so. After fmi2Error the instance only gets
 //! fmi2FreeInstance. After fmi2Fatal the standard allows no further call to ANY instance of
 //! that FMU, so mrsim then calls nothing more on it, not even fmi2FreeInstance, and never
 //! unloads its library (the instance and its callbacks are leaked on purpose: freeing a
@@ -20,7 +23,7 @@ use fmi_sys::fmi2 as sys;
 
 use super::Fmu;
 use crate::load::LoadError;
-use crate::unit::{Status, Unit, UnitError};
+use crate::unit::{Status, Stepped, Unit, UnitError};
 
 /// `Option<F>` (bindgen's function-pointer typedefs) -> `F`.
 trait Unwrapped {
@@ -31,27 +34,35 @@ impl<F: Copy> Unwrapped for Option<F> {
 }
 type Fp<T> = <T as Unwrapped>::Fn;
 
-/// The functions mrsim calls, looked up once; a missing one is a load error, so no call can
-/// hit fmi-sys's `expect` on an absent symbol.
+/// The functions mrsim calls, looked up once: a missing required one is a load error, so no
+/// call can hit fmi-sys's `expect` on an absent symbol; a missing optional one is `None`, and
+/// the call that needs it says so.
 macro_rules! functions {
-    ($($name:ident: $ty:ident),* $(,)?) => {
+    (required: $($name:ident: $ty:ident),* ; optional: $($oname:ident: $oty:ident),* $(,)?) => {
         #[allow(non_snake_case)]
         #[derive(Clone, Copy)]
-        struct Fns { $($name: Fp<sys::$ty>,)* }
+        struct Fns {
+            $($name: Fp<sys::$ty>,)*
+            $($oname: Option<Fp<sys::$oty>>,)*
+        }
 
         impl Fns {
             fn lookup(b: &sys::Fmi2Binding, library: &Path) -> Result<Self, LoadError> {
-                Ok(Self { $($name: *b.$name.as_ref().map_err(|e| LoadError::Symbol {
-                    library: library.to_path_buf(),
-                    symbol: stringify!($name),
-                    message: e.to_string(),
-                })?,)* })
+                Ok(Self {
+                    $($name: *b.$name.as_ref().map_err(|e| LoadError::Symbol {
+                        library: library.to_path_buf(),
+                        symbol: stringify!($name),
+                        message: e.to_string(),
+                    })?,)*
+                    $($oname: b.$oname.as_ref().ok().copied(),)*
+                })
             }
         }
     };
 }
 
 functions!(
+    required:
     fmi2Instantiate: fmi2InstantiateTYPE,
     fmi2FreeInstance: fmi2FreeInstanceTYPE,
     fmi2SetupExperiment: fmi2SetupExperimentTYPE,
@@ -65,7 +76,11 @@ functions!(
     fmi2GetBoolean: fmi2GetBooleanTYPE,
     fmi2SetBoolean: fmi2SetBooleanTYPE,
     fmi2SetString: fmi2SetStringTYPE,
-    fmi2DoStep: fmi2DoStepTYPE,
+    fmi2DoStep: fmi2DoStepTYPE;
+    // Needed only by FMUs that use them: termination after fmi2Discard.
+    optional:
+    fmi2GetBooleanStatus: fmi2GetBooleanStatusTYPE,
+    fmi2GetRealStatus: fmi2GetRealStatusTYPE,
 );
 
 /// A loaded FMU library with its functions.
@@ -149,6 +164,19 @@ unsafe fn text<'a>(p: *const c_char) -> std::borrow::Cow<'a, str> {
     } else {
         // SAFETY: per the contract above.
         unsafe { CStr::from_ptr(p) }.to_string_lossy()
+    }
+}
+
+/// `Discard` for fmi2Discard, as in the status names of the FMI 2.0 header.
+fn status_title(s: c_uint) -> &'static str {
+    match s {
+        sys::fmi2Status_fmi2OK => "OK",
+        sys::fmi2Status_fmi2Warning => "Warning",
+        sys::fmi2Status_fmi2Discard => "Discard",
+        sys::fmi2Status_fmi2Error => "Error",
+        sys::fmi2Status_fmi2Fatal => "Fatal",
+        sys::fmi2Status_fmi2Pending => "Pending",
+        _ => "<unknown status>",
     }
 }
 
@@ -497,6 +525,63 @@ impl FmuUnit {
         )
     }
 
+    /// fmi2DoStep returned fmi2Discard: asks fmi2GetBooleanStatus(fmi2Terminated) whether the
+    /// FMU wants the run to end, and if so fmi2GetRealStatus(fmi2LastSuccessfulTime).
+    #[cold]
+    #[inline(never)]
+    fn discarded(&mut self) -> Result<Stepped, UnitError> {
+        const F: &str = "fmi2DoStep";
+        // The step's own message, before the status calls can log anything.
+        let said = self.last_message(sys::fmi2Status_fmi2Discard);
+        let why_not = match self.fns.fmi2GetBooleanStatus {
+            None => "the FMU does not export fmi2GetBooleanStatus, so mrsim takes it as not \
+                     terminated"
+                .to_string(),
+            Some(get) => {
+                let mut terminated: sys::fmi2Boolean = 0;
+                self.usable("fmi2GetBooleanStatus")?;
+                // SAFETY: `c` is live; the FMU writes one fmi2Boolean.
+                let s = unsafe { get(self.c, sys::fmi2StatusKind_fmi2Terminated, &mut terminated) };
+                match s {
+                    sys::fmi2Status_fmi2OK | sys::fmi2Status_fmi2Warning if terminated != 0 => {
+                        return Ok(Stepped::Terminated {
+                            last_successful_time: self.last_successful_time(),
+                        });
+                    }
+                    sys::fmi2Status_fmi2OK | sys::fmi2Status_fmi2Warning => {
+                        "fmi2GetBooleanStatus(fmi2Terminated) = false: the FMU did not ask to \
+                         terminate"
+                            .to_string()
+                    }
+                    other => {
+                        // fmi2Error/fmi2Fatal still move the instance's phase (module doc).
+                        let detail = self
+                            .check("fmi2GetBooleanStatus", other)
+                            .err()
+                            .map_or_else(String::new, |e| format!(" ({})", e.message));
+                        format!(
+                            "fmi2GetBooleanStatus(fmi2Terminated) returned fmi2{}{detail}, so \
+                             mrsim takes the FMU as not terminated",
+                            status_title(other)
+                        )
+                    }
+                }
+            }
+        };
+        Err(self.error(F, Status::Discard, format!("{said}; {why_not}")))
+    }
+
+    /// fmi2GetRealStatus(fmi2LastSuccessfulTime), if exported, fmi2OK and finite.
+    fn last_successful_time(&mut self) -> Option<f64> {
+        let get = self.fns.fmi2GetRealStatus?;
+        self.usable("fmi2GetRealStatus").ok()?;
+        let mut t = f64::NAN;
+        // SAFETY: `c` is live; the FMU writes one fmi2Real.
+        let s = unsafe { get(self.c, sys::fmi2StatusKind_fmi2LastSuccessfulTime, &mut t) };
+        let ok = matches!(s, sys::fmi2Status_fmi2OK | sys::fmi2Status_fmi2Warning);
+        (ok && t.is_finite()).then_some(t)
+    }
+
     /// fmi2SetString (parameters before initialisation; allocates).
     pub fn set_string(&mut self, vrs: &[u32], values: &[&str]) -> Result<(), UnitError> {
         const F: &str = "fmi2SetString";
@@ -628,15 +713,18 @@ impl Unit for FmuUnit {
         Ok(())
     }
 
-    fn do_step(&mut self, t: f64, h: f64) -> Result<(), UnitError> {
+    fn do_step(&mut self, t: f64, h: f64) -> Result<Stepped, UnitError> {
         const F: &str = "fmi2DoStep";
         self.usable(F)?;
         self.time = t;
         // SAFETY: `c` is a live instance.
         let s = unsafe { (self.fns.fmi2DoStep)(self.c, t, h, 1) };
+        if s == sys::fmi2Status_fmi2Discard {
+            return self.discarded();
+        }
         self.check(F, s)?;
         self.time = t + h;
-        Ok(())
+        Ok(Stepped::Done)
     }
 
     /// fmi2Terminate; skipped (Ok) when the instance never finished initialisation, already

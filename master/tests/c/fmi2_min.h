@@ -1,13 +1,24 @@
 /* The FMI 2.0 types the C test FMUs of master/tests need (a minimal subset of fmi2TypesPlatform.h
- * and fmi2FunctionTypes.h, written here so the tests need no header files). */
+ * and fmi2FunctionTypes.h, written here so the tests need no header files). The FMUs in
+ * tests/interop/cfmu include "fmi2Functions.h": the tests hand them this file under that name. */
 #include <stddef.h>
+#define fmi2TypesPlatform "default"
+#define fmi2Version "2.0"
+#define fmi2True 1
+#define fmi2False 0
 typedef void *fmi2Component;
 typedef void *fmi2ComponentEnvironment;
+typedef void *fmi2FMUstate;
 typedef unsigned int fmi2ValueReference;
+typedef double fmi2Real;
+typedef int fmi2Integer;
 typedef int fmi2Boolean;
+typedef char fmi2Char;
 typedef const char *fmi2String;
+typedef char fmi2Byte;
 typedef enum { fmi2OK, fmi2Warning, fmi2Discard, fmi2Error, fmi2Fatal, fmi2Pending } fmi2Status;
 typedef enum { fmi2ModelExchange, fmi2CoSimulation } fmi2Type;
+typedef enum { fmi2DoStepStatus, fmi2PendingStatus, fmi2LastSuccessfulTime, fmi2Terminated } fmi2StatusKind;
 typedef struct {
   void (*logger)(fmi2ComponentEnvironment, fmi2String, fmi2Status, fmi2String, fmi2String, ...);
   void *(*allocateMemory)(size_t, size_t);
