@@ -27,7 +27,7 @@ impl Recorder for NullRecorder {
     fn start(&mut self, _: &[Signal]) -> Result<(), RecordError> {
         Ok(())
     }
-    fn sample(&mut self, _: f64, values: &[f64]) -> Result<(), RecordError> {
+    fn sample(&mut self, _: f64, values: &[f64], _: &[String]) -> Result<(), RecordError> {
         std::hint::black_box(values);
         Ok(())
     }

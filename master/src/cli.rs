@@ -261,6 +261,11 @@ fn run(args: &RunArgs) -> Result<(), Failure> {
         .unwrap_or_default();
     let signals = select_signals(system, &patterns)
         .map_err(|e| bad_input(format!("{}: {e}", file.display())))?;
+    if patterns.is_empty()
+        && let Some(note) = crate::recorder::strings_left_out(system)
+    {
+        eprintln!("mrsim: info: {}: {note}", file.display());
+    }
     let mut csv = CsvRecorder::create(&args.out).map_err(|e| bad_input(e.to_string()))?;
     let mut memory = MemoryRecorder::default();
     let recorder: &mut dyn Recorder = &mut csv;

@@ -30,7 +30,6 @@ use tempfile::TempDir;
 
 use crate::fmu::{Fmu, FmuUnit, Limits};
 use crate::load::{self, Loaded, ParamOverride};
-use crate::system::Value;
 use crate::unit::{Status, Stepped, Unit, UnitError};
 
 /// The hidden subcommand that hosts one FMU instance.
@@ -40,7 +39,7 @@ pub const HOST_COMMAND: &str = "__unit-host";
 const EXIT_GRACE: Duration = Duration::from_secs(5);
 
 /// FMI function names a reply may carry (UnitError wants a `&'static str`).
-const FUNCTIONS: [&str; 16] = [
+const FUNCTIONS: [&str; 17] = [
     "fmi2SetupExperiment",
     "fmi2EnterInitializationMode",
     "fmi2ExitInitializationMode",
@@ -55,6 +54,7 @@ const FUNCTIONS: [&str; 16] = [
     "fmi2GetRealStatus",
     "fmi2Terminate",
     "fmi2SetString",
+    "fmi2GetString",
     "fmi2Instantiate",
     "fmi2FreeInstance",
 ];
@@ -71,6 +71,7 @@ mod op {
     pub const DO_STEP: u8 = 9;
     pub const TERMINATE: u8 = 10;
     pub const SET_STRING: u8 = 11;
+    pub const GET_STRING: u8 = 12;
 }
 
 fn status_code(s: Status) -> u8 {
@@ -300,6 +301,17 @@ fn serve(unit: &mut FmuUnit, opcode: u8, r: &mut impl Read, w: &mut impl Write) 
                 .collect::<io::Result<_>>()?;
             unit.set_boolean(&vrs, &v)
         }
+        op::GET_STRING => {
+            let vrs = get_vrs(r)?;
+            let mut v = vec![String::new(); vrs.len()];
+            return match unit.get_string(&vrs, &mut v) {
+                Ok(()) => {
+                    w.write_all(&[0])?;
+                    v.iter().try_for_each(|x| put_str(w, x))
+                }
+                Err(e) => reply_err(w, &e),
+            };
+        }
         op::SET_STRING => {
             let vrs = get_vrs(r)?;
             let v: Vec<String> = (0..vrs.len())
@@ -500,12 +512,18 @@ impl IsolatedUnit {
         Ok(out)
     }
 
-    /// fmi2SetString (not part of [`Unit`]; String parameters are set before the run).
-    pub fn set_string(&mut self, vrs: &[u32], values: &[&str]) -> Result<(), UnitError> {
-        self.call("fmi2SetString", op::SET_STRING, |w| {
-            put_vrs(w, vrs)?;
-            values.iter().try_for_each(|s| put_str(w, s))
-        })
+    /// Reads `n` strings after an `Ok` reply.
+    fn strings(&mut self, function: &'static str, out: &mut [String]) -> Result<(), UnitError> {
+        for o in out {
+            match get_str(&mut self.from) {
+                Ok(s) => *o = s,
+                Err(_) => {
+                    let why = self.reap();
+                    return Err(self.fail(function, why));
+                }
+            }
+        }
+        Ok(())
     }
 }
 
@@ -570,6 +588,16 @@ impl Unit for IsolatedUnit {
             values.iter().try_for_each(|&x| w.write_all(&[u8::from(x)]))
         })
     }
+    fn get_string(&mut self, vrs: &[u32], out: &mut [String]) -> Result<(), UnitError> {
+        self.call("fmi2GetString", op::GET_STRING, |w| put_vrs(w, vrs))?;
+        self.strings("fmi2GetString", out)
+    }
+    fn set_string(&mut self, vrs: &[u32], values: &[&str]) -> Result<(), UnitError> {
+        self.call("fmi2SetString", op::SET_STRING, |w| {
+            put_vrs(w, vrs)?;
+            values.iter().try_for_each(|s| put_str(w, s))
+        })
+    }
     fn do_step(&mut self, t: f64, h: f64) -> Result<Stepped, UnitError> {
         self.call("fmi2DoStep", op::DO_STEP, |w| {
             put_f64(w, t)?;
@@ -620,24 +648,19 @@ pub fn load(path: &Path, overrides: &[ParamOverride]) -> Result<Loaded, String> 
             .tempdir()
             .map_err(|e| format!("--isolate: cannot create a temporary folder: {e}"))?,
     );
-    let mut system = v.system;
     let mut units: Vec<Box<dyn Unit>> = Vec::with_capacity(v.components.len());
-    for (info, comp) in v.components.iter().zip(&mut system.components) {
-        let mut unit = IsolatedUnit::spawn(&exe, &info.fmu.path, &info.name, &tmp)?;
-        for (port, value) in &comp.parameters {
-            if let Value::String(s) = value {
-                unit.set_string(&[port.vr], &[s.as_str()])
-                    .map_err(|e| format!("{}: {e}", path.display()))?;
-            }
-        }
-        comp.parameters
-            .retain(|(_, value)| !matches!(value, Value::String(_)));
-        units.push(Box::new(unit));
+    for info in &v.components {
+        units.push(Box::new(IsolatedUnit::spawn(
+            &exe,
+            &info.fmu.path,
+            &info.name,
+            &tmp,
+        )?));
     }
     drop(archive);
     Ok(Loaded {
         units,
-        system,
+        system: v.system,
         components: v.components,
         warnings: v.warnings,
         file: v.file,

@@ -18,7 +18,7 @@ use crate::fmu::{Fmu, FmuUnit, Limits};
 use crate::rational::Rational;
 use crate::ssp::{self, Ssd, SsdComponent};
 use crate::system::{Component, Connection, Port, Rate, System, Value, VarType};
-use crate::unit::{Unit, UnitError};
+use crate::unit::Unit;
 
 /// Largest denominator tried when a float period is turned into a fraction.
 const MAX_PERIOD_DEN: i64 = 1_000_000_000;
@@ -251,14 +251,6 @@ pub enum LoadError {
         /// What is wrong.
         message: String,
     },
-    /// An FMU call made while loading (setting a String parameter) failed.
-    #[error("{}: {source}", file.display())]
-    Unit {
-        /// The system file.
-        file: PathBuf,
-        /// The failed call.
-        source: UnitError,
-    },
 }
 
 impl LoadError {
@@ -285,7 +277,8 @@ pub struct ParamOverride {
     pub component: String,
     /// Variable name (the rest; may itself contain dots).
     pub variable: String,
-    /// Value as written; parsed once the variable's type is known.
+    /// Value as written after the `=`; parsed once the variable's type is known (a String
+    /// variable takes it exactly, the other types ignore surrounding spaces).
     pub value: String,
 }
 
@@ -310,7 +303,7 @@ impl FromStr for ParamOverride {
         Ok(Self {
             component: component.to_string(),
             variable: variable.to_string(),
-            value: value.trim().to_string(),
+            value: value.to_string(),
         })
     }
 }
@@ -354,9 +347,7 @@ pub struct Validated {
     pub file: PathBuf,
 }
 
-/// A loaded system: instantiated, String parameters already set (the [`Unit`] trait has no
-/// string setter, so `system.parameters` here holds only Real/Integer/Boolean values, which
-/// the runner sets before initialisation).
+/// A loaded system: instantiated; the runner sets `system.parameters` before initialisation.
 ///
 /// Drop order is field order: units (fmi2FreeInstance) first; each unit holds the `Arc<Fmu>`
 /// that owns its library and extraction folder, so those go last whatever the caller does.
@@ -396,27 +387,14 @@ pub fn load_with(
 ) -> Result<Loaded, LoadError> {
     // Each ComponentInfo (and later each unit) holds its Arc<Fmu>.
     let (v, _fmus) = resolve_file(path, overrides, options, true)?;
-    let mut system = v.system;
     let mut units: Vec<Box<dyn Unit>> = Vec::with_capacity(v.components.len());
-    for (info, comp) in v.components.iter().zip(&mut system.components) {
-        let mut unit = FmuUnit::instantiate(&info.fmu, &info.name, options.verbose)?;
-        for (port, value) in &comp.parameters {
-            if let Value::String(s) = value {
-                unit.set_string(&[port.vr], &[s.as_str()])
-                    .map_err(|source| LoadError::Unit {
-                        file: path.to_path_buf(),
-                        source,
-                    })?;
-            }
-        }
-        // Set here; the runner sets the other types and never sees a String.
-        comp.parameters
-            .retain(|(_, value)| !matches!(value, Value::String(_)));
+    for info in &v.components {
+        let unit = FmuUnit::instantiate(&info.fmu, &info.name, options.verbose)?;
         units.push(Box::new(unit));
     }
     Ok(Loaded {
         units,
-        system,
+        system: v.system,
         components: v.components,
         warnings: v.warnings,
         file: v.file,
@@ -714,15 +692,11 @@ fn resolve(
             });
         }
         let (ta, tb) = (ma.variables[va].ty, mb.variables[vb].ty);
-        if ta != tb || ta == VarType::String {
+        if ta != tb {
             return Err(LoadError::TypeMismatch {
                 file: file.clone(),
                 element: c.element.clone(),
-                message: if ta == tb {
-                    "String variables cannot be connected".into()
-                } else {
-                    format!("{} output to {} input", type_name(ta), type_name(tb))
-                },
+                message: format!("{} output to {} input", type_name(ta), type_name(tb)),
             });
         }
         let from_idx = ios[a].outputs.iter().position(|&i| i == va);
@@ -909,6 +883,8 @@ impl ParamText<'_> {
                 },
                 type_name(ty)
             )),
+            (Self::Text(t), VarType::String) => Ok(Value::String(t.to_string())),
+            (Self::Text(t), _) if t.trim() != *t => Self::Text(t.trim()).typed(ty),
             (Self::Text(t), VarType::Real) => t
                 .parse::<f64>()
                 .ok()
@@ -924,7 +900,6 @@ impl ParamText<'_> {
                 "false" | "0" => Ok(Value::Boolean(false)),
                 _ => Err(format!("`{t}` is not a boolean (true/false)")),
             },
-            (Self::Text(t), VarType::String) => Ok(Value::String(t.to_string())),
         }
     }
 }

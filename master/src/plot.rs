@@ -10,6 +10,7 @@ use plotters::prelude::*;
 use plotters::style::FontStyle;
 
 use crate::recorder::MemoryRecorder;
+use crate::system::VarType;
 
 /// Width of the image, px.
 pub const WIDTH: u32 = 1200;
@@ -81,6 +82,9 @@ fn font() -> Result<(), String> {
 fn panels(rec: &MemoryRecorder) -> Vec<(String, String, Vec<usize>)> {
     let mut out: Vec<(String, String, Vec<usize>)> = Vec::new();
     for (j, s) in rec.signals.iter().enumerate() {
+        if s.ty == VarType::String {
+            continue; // text, not a curve
+        }
         let comp = s.name.split('.').next().unwrap_or(&s.name);
         let unit = s.unit.clone().unwrap_or_default();
         let title = if unit.is_empty() {
@@ -128,8 +132,8 @@ pub fn plot(path: &Path, rec: &MemoryRecorder) -> Result<(), PlotError> {
         path: path.to_path_buf(),
         message,
     };
-    if rec.signals.is_empty() {
-        return Err(fail("no signals were recorded".into()));
+    if rec.signals.iter().all(|s| s.ty == VarType::String) {
+        return Err(fail("no numeric signals were recorded".into()));
     }
     if rec.time.len() < 2 {
         return Err(fail("fewer than two samples were recorded".into()));
@@ -190,7 +194,6 @@ pub fn plot(path: &Path, rec: &MemoryRecorder) -> Result<(), PlotError> {
 mod tests {
     use super::*;
     use crate::recorder::{Signal, Source};
-    use crate::system::VarType;
 
     fn rec() -> MemoryRecorder {
         let sig = |name: &str, unit: Option<&str>| Signal {
@@ -212,6 +215,7 @@ mod tests {
                 time.iter().map(|t| t.cos()).collect(),
                 time.iter().map(|_| 1.0).collect(),
             ],
+            strings: vec![],
             time,
             finished: true,
         }

@@ -3,6 +3,11 @@
 //! The runner calls a [`Recorder`] with the header once, one row per output instant, and
 //! `finish` on every exit path. [`CsvRecorder`] streams FMPy-readable CSV; [`MemoryRecorder`]
 //! keeps columns for tests and plots.
+//!
+//! String variables are recorded only when `--signals` names them (by name or glob): the
+//! default selection is every non-String output ([`unrecorded_strings`] lists what it leaves
+//! out). In the CSV a String field is quoted per RFC 4180 when it holds a comma, a quote, CR or
+//! LF, with quotes doubled.
 
 use std::fmt::Write as _;
 use std::fs::File;
@@ -29,7 +34,7 @@ pub struct Signal {
     pub component: usize,
     /// Output or input, by index.
     pub source: Source,
-    /// Type (integers and booleans are recorded as numbers, booleans as 0/1).
+    /// Type (integers and booleans are recorded as numbers, booleans as 0/1; strings as text).
     pub ty: VarType,
     /// Unit, if declared.
     pub unit: Option<String>,
@@ -51,19 +56,15 @@ pub enum RecordError {
         "signal `{0}` matches no output or input of a component (names are comp.var; globs `*` match outputs)"
     )]
     NoMatch(String),
-    /// A string variable cannot be a column of numbers.
-    #[error(
-        "signal `{0}` is a string variable; only real, integer and boolean variables are recorded"
-    )]
-    StringSignal(String),
 }
 
 /// Receives the recorded samples (3 calls, in this order: start, sample*, finish).
 pub trait Recorder {
     /// Before the first sample: the columns after `time`.
     fn start(&mut self, signals: &[Signal]) -> Result<(), RecordError>;
-    /// One row: time, s, and one value per signal.
-    fn sample(&mut self, time: f64, values: &[f64]) -> Result<(), RecordError>;
+    /// One row: time, s; one number per signal (NaN for a String signal); and the text of
+    /// each String signal, in signal order.
+    fn sample(&mut self, time: f64, values: &[f64], strings: &[String]) -> Result<(), RecordError>;
     /// Last call, on every exit path: flush.
     fn finish(&mut self) -> Result<(), RecordError>;
 }
@@ -106,10 +107,10 @@ fn signal(system: &System, component: usize, source: Source) -> Signal {
     }
 }
 
-/// The signals to record: every non-string output when `patterns` is empty; otherwise, in
+/// The signals to record: every non-String output when `patterns` is empty; otherwise, in
 /// pattern order, the outputs each glob matches (`camera.*`, `delta.theta[*]`), or the output
-/// or input an exact `comp.var` names. Duplicates are dropped; a pattern matching nothing is an
-/// error.
+/// or input an exact `comp.var` names, String ones included. Duplicates are dropped; a pattern
+/// matching nothing is an error.
 pub fn select_signals(system: &System, patterns: &[String]) -> Result<Vec<Signal>, RecordError> {
     let outputs = || {
         system
@@ -139,7 +140,7 @@ pub fn select_signals(system: &System, patterns: &[String]) -> Result<Vec<Signal
             let mut any = false;
             for (ci, src) in outputs() {
                 let s = signal(system, ci, src);
-                if s.ty != VarType::String && glob_match(pat, &s.name) {
+                if glob_match(pat, &s.name) {
                     any = true;
                     push(s, &mut out);
                 }
@@ -158,14 +159,42 @@ pub fn select_signals(system: &System, patterns: &[String]) -> Result<Vec<Signal
             Some(signal(system, ci, Source::Input(ii)))
         });
         match found {
-            Some(s) if s.ty == VarType::String => {
-                return Err(RecordError::StringSignal(pat.to_string()));
-            }
             Some(s) => push(s, &mut out),
             None => return Err(RecordError::NoMatch(pat.to_string())),
         }
     }
     Ok(out)
+}
+
+/// `comp.var` of every String output: what the default selection (no patterns) leaves out.
+pub fn unrecorded_strings(system: &System) -> Vec<String> {
+    system
+        .components
+        .iter()
+        .flat_map(|c| {
+            c.outputs
+                .iter()
+                .filter(|p| p.ty == VarType::String)
+                .map(move |p| format!("{}.{}", c.name, p.name))
+        })
+        .collect()
+}
+
+/// What the default recording leaves out, in one sentence (`None` when nothing).
+pub fn strings_left_out(system: &System) -> Option<String> {
+    const SHOWN: usize = 4;
+    let names = unrecorded_strings(system);
+    if names.is_empty() {
+        return None;
+    }
+    let more = match names.len().saturating_sub(SHOWN) {
+        0 => String::new(),
+        n => format!(" and {n} more"),
+    };
+    Some(format!(
+        "String outputs are recorded only when --signals names them; not recorded: {}{more}",
+        names[..names.len().min(SHOWN)].join(", ")
+    ))
 }
 
 /// Appends `x` in the shortest text that parses back to the same f64 (Rust's float
@@ -181,7 +210,7 @@ pub fn write_f64(line: &mut String, x: f64) {
 }
 
 /// A CSV field, quoted when it holds a comma, quote or line break (RFC 4180): `R[1,2]`.
-fn push_field(line: &mut String, field: &str) {
+pub fn push_field(line: &mut String, field: &str) {
     if field.contains([',', '"', '\n', '\r']) {
         line.push('"');
         line.push_str(&field.replace('"', "\"\""));
@@ -199,6 +228,8 @@ pub struct CsvRecorder {
     path: PathBuf,
     out: BufWriter<File>,
     line: String,
+    /// Per signal: whether it is a String one (written as text).
+    text: Vec<bool>,
 }
 
 impl CsvRecorder {
@@ -212,6 +243,7 @@ impl CsvRecorder {
             path: path.to_path_buf(),
             out: BufWriter::with_capacity(1 << 16, file),
             line: String::with_capacity(1024),
+            text: Vec::new(),
         })
     }
 
@@ -231,18 +263,24 @@ impl Recorder for CsvRecorder {
             self.line.push(',');
             push_field(&mut self.line, &s.name);
         }
+        self.text = signals.iter().map(|s| s.ty == VarType::String).collect();
         self.line.push('\n');
         self.out
             .write_all(self.line.as_bytes())
             .map_err(|e| self.io(e))
     }
 
-    fn sample(&mut self, time: f64, values: &[f64]) -> Result<(), RecordError> {
+    fn sample(&mut self, time: f64, values: &[f64], strings: &[String]) -> Result<(), RecordError> {
         self.line.clear();
         write_f64(&mut self.line, time);
-        for &v in values {
+        let mut texts = strings.iter();
+        for (&v, &text) in values.iter().zip(&self.text) {
             self.line.push(',');
-            write_f64(&mut self.line, v);
+            if text {
+                push_field(&mut self.line, texts.next().map_or("", String::as_str));
+            } else {
+                write_f64(&mut self.line, v);
+            }
         }
         self.line.push('\n');
         self.out
@@ -255,7 +293,8 @@ impl Recorder for CsvRecorder {
     }
 }
 
-/// Keeps every sample in memory: `time[i]` and `columns[j][i]` for signal `j`.
+/// Keeps every sample in memory: `time[i]` and `columns[j][i]` for signal `j` (NaN for a
+/// String signal, whose text is in `strings`).
 #[derive(Debug, Clone, Default, PartialEq)]
 pub struct MemoryRecorder {
     /// The signals, as given to `start`.
@@ -264,6 +303,8 @@ pub struct MemoryRecorder {
     pub time: Vec<f64>,
     /// One column per signal.
     pub columns: Vec<Vec<f64>>,
+    /// One column per String signal, in signal order.
+    pub strings: Vec<Vec<String>>,
     /// Whether `finish` was called.
     pub finished: bool,
 }
@@ -274,19 +315,34 @@ impl MemoryRecorder {
         let j = self.signals.iter().position(|s| s.name == name)?;
         Some(&self.columns[j])
     }
+
+    /// The texts of String signal `name`, if recorded.
+    pub fn text_column(&self, name: &str) -> Option<&[String]> {
+        let n = self
+            .signals
+            .iter()
+            .filter(|s| s.ty == VarType::String)
+            .position(|s| s.name == name)?;
+        Some(&self.strings[n])
+    }
 }
 
 impl Recorder for MemoryRecorder {
     fn start(&mut self, signals: &[Signal]) -> Result<(), RecordError> {
         self.signals = signals.to_vec();
         self.columns = vec![Vec::new(); signals.len()];
+        let n = signals.iter().filter(|s| s.ty == VarType::String).count();
+        self.strings = vec![Vec::new(); n];
         Ok(())
     }
 
-    fn sample(&mut self, time: f64, values: &[f64]) -> Result<(), RecordError> {
+    fn sample(&mut self, time: f64, values: &[f64], strings: &[String]) -> Result<(), RecordError> {
         self.time.push(time);
         for (c, &v) in self.columns.iter_mut().zip(values) {
             c.push(v);
+        }
+        for (c, v) in self.strings.iter_mut().zip(strings) {
+            c.push(v.clone());
         }
         Ok(())
     }
@@ -307,9 +363,9 @@ impl Recorder for Tee<'_> {
         self.1.start(signals)
     }
 
-    fn sample(&mut self, time: f64, values: &[f64]) -> Result<(), RecordError> {
-        self.0.sample(time, values)?;
-        self.1.sample(time, values)
+    fn sample(&mut self, time: f64, values: &[f64], strings: &[String]) -> Result<(), RecordError> {
+        self.0.sample(time, values, strings)?;
+        self.1.sample(time, values, strings)
     }
 
     fn finish(&mut self) -> Result<(), RecordError> {
@@ -390,10 +446,12 @@ mod tests {
         assert!(e.to_string().contains("`ball.*`"), "{e}");
         let e = select_signals(&s, &["delta.nope".into()]).unwrap_err();
         assert!(e.to_string().contains("`delta.nope`"), "{e}");
-        assert!(matches!(
-            select_signals(&s, &["delta.label".into()]),
-            Err(RecordError::StringSignal(_))
-        ));
+        // Strings: left out by default, recorded when named or matched.
+        assert_eq!(unrecorded_strings(&s), ["delta.label", "camera.label"]);
+        assert_eq!(
+            names(select_signals(&s, &["delta.label".into(), "camera.l*".into()]).unwrap()),
+            ["delta.label", "camera.label"]
+        );
     }
 
     #[test]
@@ -417,12 +475,13 @@ mod tests {
         let dir = std::env::temp_dir().join(format!("mrsim-rec-{}", std::process::id()));
         std::fs::create_dir_all(&dir).unwrap();
         let path = dir.join("r.csv");
-        let sigs = select_signals(&sys(), &["delta.*".into()]).unwrap();
+        let sigs =
+            select_signals(&sys(), &["delta.theta[*]".into(), "delta.singular".into()]).unwrap();
         {
             let mut r = CsvRecorder::create(&path).unwrap();
             r.start(&sigs).unwrap();
-            r.sample(0.0, &[1.5, -0.25, 1.0]).unwrap();
-            r.sample(1.0 / 120.0, &[2.0, 3.0, 0.0]).unwrap();
+            r.sample(0.0, &[1.5, -0.25, 1.0], &[]).unwrap();
+            r.sample(1.0 / 120.0, &[2.0, 3.0, 0.0], &[]).unwrap();
             // Dropped without finish: still flushed.
         }
         let text = std::fs::read_to_string(&path).unwrap();
@@ -434,6 +493,41 @@ mod tests {
         let mut line = String::new();
         push_field(&mut line, "rb.R[1,2]");
         assert_eq!(line, "\"rb.R[1,2]\"");
+        std::fs::remove_dir_all(&dir).unwrap();
+    }
+
+    #[test]
+    fn string_fields_are_quoted_per_rfc_4180() {
+        let dir = std::env::temp_dir().join(format!("mrsim-rec-str-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        let path = dir.join("s.csv");
+        let s = sys();
+        let sigs = select_signals(&s, &["delta.theta[1]".into(), "delta.label".into()]).unwrap();
+        let mut mem = MemoryRecorder::default();
+        {
+            let mut csv = CsvRecorder::create(&path).unwrap();
+            let mut r = Tee(&mut csv, &mut mem);
+            r.start(&sigs).unwrap();
+            for (t, text) in [(0.0, "plain"), (0.5, "a,b \"c\"\r\nd"), (1.0, "")] {
+                r.sample(t, &[t, f64::NAN], &[text.to_string()]).unwrap();
+            }
+            r.finish().unwrap();
+        }
+        assert_eq!(
+            std::fs::read_to_string(&path).unwrap(),
+            "time,delta.theta[1],delta.label\n0,0,plain\n\
+             0.5,0.5,\"a,b \"\"c\"\"\r\nd\"\n1,1,\n"
+        );
+        assert_eq!(
+            mem.text_column("delta.label").unwrap(),
+            ["plain", "a,b \"c\"\r\nd", ""]
+        );
+        assert!(
+            mem.column("delta.label")
+                .unwrap()
+                .iter()
+                .all(|v| v.is_nan())
+        );
         std::fs::remove_dir_all(&dir).unwrap();
     }
 }

@@ -17,7 +17,7 @@ use std::time::{Duration, Instant};
 use crate::recorder::{RecordError, Recorder, Signal, Source};
 use crate::schedule::{Algorithm, Schedule};
 use crate::system::{System, Value, VarType};
-use crate::unit::{Status, Stepped, Unit, UnitError};
+use crate::unit::{Stepped, Unit, UnitError};
 
 /// Why a run stopped early.
 #[derive(Debug, thiserror::Error)]
@@ -164,30 +164,43 @@ struct Batch<T> {
     src: Vec<usize>,
 }
 
-impl<T: Copy> Batch<T> {
+impl<T: Clone> Batch<T> {
     fn fill(&mut self, store: &[T]) {
         for (v, &s) in self.vals.iter_mut().zip(&self.src) {
-            *v = store[s];
+            v.clone_from(&store[s]);
         }
     }
 }
 
-/// The three typed batches of one set of inputs.
+/// The four typed batches of one set of inputs.
 #[derive(Debug, Default)]
 struct Inputs {
     real: Batch<f64>,
     int: Batch<i32>,
     boolean: Batch<bool>,
+    string: Batch<String>,
 }
 
 impl Inputs {
-    /// Fills the batches from the store and sets them; an empty set costs three compares.
+    /// Fills the batches from the store and sets them; an empty set costs four compares.
     #[inline(always)]
     fn set(&mut self, unit: &mut dyn Unit, store: &Store) -> Result<(), UnitError> {
-        if self.real.vrs.is_empty() && self.int.vrs.is_empty() && self.boolean.vrs.is_empty() {
+        if self.real.vrs.is_empty()
+            && self.int.vrs.is_empty()
+            && self.boolean.vrs.is_empty()
+            && self.string.vrs.is_empty()
+        {
             return Ok(());
         }
         self.set_some(unit, store)
+    }
+
+    /// Empties the value references, so `set` does nothing while the values last set stay.
+    fn clear(&mut self) {
+        self.real.vrs.clear();
+        self.int.vrs.clear();
+        self.boolean.vrs.clear();
+        self.string.vrs.clear();
     }
 
     #[inline(never)]
@@ -204,6 +217,11 @@ impl Inputs {
             self.boolean.fill(&store.boolean);
             unit.set_boolean(&self.boolean.vrs, &self.boolean.vals)?;
         }
+        if !self.string.vrs.is_empty() {
+            self.string.fill(&store.string);
+            let values: Vec<&str> = self.string.vals.iter().map(String::as_str).collect();
+            unit.set_string(&self.string.vrs, &values)?;
+        }
         Ok(())
     }
 }
@@ -214,6 +232,7 @@ struct Store {
     real: Vec<f64>,
     int: Vec<i32>,
     boolean: Vec<bool>,
+    string: Vec<String>,
 }
 
 /// The output value references of one component and where its values live in the store.
@@ -222,6 +241,7 @@ struct Outputs {
     real: (Vec<u32>, usize),
     int: (Vec<u32>, usize),
     boolean: (Vec<u32>, usize),
+    string: (Vec<u32>, usize),
 }
 
 /// Where a recorded value is read from.
@@ -230,14 +250,15 @@ enum Slot {
     Real(usize),
     Int(usize),
     Bool(usize),
-    /// Connected input: (component, batch, index) of its `all` batch.
+    Str(usize),
+    /// Connected input: (component, index) in its `all` batch of the type.
     InReal(usize, usize),
     InInt(usize, usize),
     InBool(usize, usize),
+    InStr(usize, usize),
     /// Unconnected input: read once after initialisation.
     Const(usize),
-    /// A string variable: not a number.
-    Nan,
+    ConstStr(usize),
 }
 
 #[derive(Debug)]
@@ -256,7 +277,7 @@ struct Reads<T> {
     scratch: Vec<T>,
 }
 
-impl<T: Copy> Reads<T> {
+impl<T: Clone> Reads<T> {
     fn push(&mut self, vr: u32, slot: usize, zero: T) {
         self.vrs.push(vr);
         self.slots.push(slot);
@@ -264,8 +285,8 @@ impl<T: Copy> Reads<T> {
     }
 
     fn scatter(&self, store: &mut [T]) {
-        for (&slot, &v) in self.slots.iter().zip(&self.scratch) {
-            store[slot] = v;
+        for (&slot, v) in self.slots.iter().zip(&self.scratch) {
+            store[slot].clone_from(v);
         }
     }
 }
@@ -278,6 +299,7 @@ struct VisitBatch {
     real: Reads<f64>,
     int: Reads<i32>,
     boolean: Reads<bool>,
+    string: Reads<String>,
 }
 
 /// A prepared run of one system: buffers sized once, then [`Runner::run`].
@@ -288,10 +310,13 @@ pub struct Runner<'s> {
     store: Store,
     signals: Vec<Signal>,
     slots: Vec<Slot>,
-    /// Unconnected recorded inputs: (component, vr, type) and their values.
+    /// Unconnected recorded inputs: (component, vr, type) and their values (numbers; strings).
     consts: Vec<(usize, u32, VarType)>,
     const_vals: Vec<f64>,
+    const_strs: Vec<String>,
+    /// One recorded row: a number per signal (NaN for a String one), a text per String one.
     row: Vec<f64>,
+    text_row: Vec<String>,
     visits: Vec<VisitBatch>,
     active: Vec<usize>,
     is_active: Vec<bool>,
@@ -327,6 +352,7 @@ impl<'s> Runner<'s> {
                 real: (Vec::new(), store.real.len()),
                 int: (Vec::new(), store.int.len()),
                 boolean: (Vec::new(), store.boolean.len()),
+                string: (Vec::new(), store.string.len()),
             };
             let mut slots = Vec::with_capacity(c.outputs.len());
             for p in &c.outputs {
@@ -346,8 +372,11 @@ impl<'s> Runner<'s> {
                         store.boolean.push(false);
                         store.boolean.len() - 1
                     }
-                    // Strings are never connected or recorded.
-                    VarType::String => usize::MAX,
+                    VarType::String => {
+                        o.string.0.push(p.vr);
+                        store.string.push(String::new());
+                        store.string.len() - 1
+                    }
                 };
                 slots.push(slot);
             }
@@ -373,7 +402,7 @@ impl<'s> Runner<'s> {
                 VarType::Real => Some(push(&mut all.real, port.vr, src, 0.0)),
                 VarType::Integer => Some(push(&mut all.int, port.vr, src, 0)),
                 VarType::Boolean => Some(push(&mut all.boolean, port.vr, src, false)),
-                VarType::String => None,
+                VarType::String => Some(push(&mut all.string, port.vr, src, String::new())),
             };
         }
         // Step 1, port by port: each visit sets its connected inputs, then reads its outputs.
@@ -403,6 +432,7 @@ impl<'s> Runner<'s> {
                     real: Reads::default(),
                     int: Reads::default(),
                     boolean: Reads::default(),
+                    string: Reads::default(),
                 };
                 for conn in system
                     .connections
@@ -415,7 +445,9 @@ impl<'s> Runner<'s> {
                         VarType::Real => _ = push(&mut b.inputs.real, port.vr, src, 0.0),
                         VarType::Integer => _ = push(&mut b.inputs.int, port.vr, src, 0),
                         VarType::Boolean => _ = push(&mut b.inputs.boolean, port.vr, src, false),
-                        VarType::String => {}
+                        VarType::String => {
+                            _ = push(&mut b.inputs.string, port.vr, src, String::new())
+                        }
                     }
                 }
                 for &o in v.outputs.iter().filter(|&&o| used[v.component][o]) {
@@ -425,7 +457,7 @@ impl<'s> Runner<'s> {
                         VarType::Real => b.real.push(port.vr, slot, 0.0),
                         VarType::Integer => b.int.push(port.vr, slot, 0),
                         VarType::Boolean => b.boolean.push(port.vr, slot, false),
-                        VarType::String => {}
+                        VarType::String => b.string.push(port.vr, slot, String::new()),
                     }
                 }
                 b
@@ -436,27 +468,31 @@ impl<'s> Runner<'s> {
             .iter()
             .map(|s| {
                 let c = &system.components[s.component];
-                if s.ty == VarType::String {
-                    return Slot::Nan;
-                }
                 match s.source {
                     Source::Output(o) => match s.ty {
                         VarType::Integer => Slot::Int(out_slot[s.component][o]),
                         VarType::Boolean => Slot::Bool(out_slot[s.component][o]),
-                        _ => Slot::Real(out_slot[s.component][o]),
+                        VarType::String => Slot::Str(out_slot[s.component][o]),
+                        VarType::Real => Slot::Real(out_slot[s.component][o]),
                     },
                     Source::Input(i) => match (in_slot[s.component][i], s.ty) {
                         (Some(p), VarType::Integer) => Slot::InInt(s.component, p),
                         (Some(p), VarType::Boolean) => Slot::InBool(s.component, p),
-                        (Some(p), _) => Slot::InReal(s.component, p),
+                        (Some(p), VarType::String) => Slot::InStr(s.component, p),
+                        (Some(p), VarType::Real) => Slot::InReal(s.component, p),
                         (None, ty) => {
                             consts.push((s.component, c.inputs[i].vr, ty));
-                            Slot::Const(consts.len() - 1)
+                            if ty == VarType::String {
+                                Slot::ConstStr(consts.len() - 1)
+                            } else {
+                                Slot::Const(consts.len() - 1)
+                            }
                         }
                     },
                 }
             })
             .collect();
+        let strings = signals.iter().filter(|s| s.ty == VarType::String).count();
         Self {
             system,
             schedule,
@@ -465,8 +501,10 @@ impl<'s> Runner<'s> {
             signals: signals.to_vec(),
             slots,
             const_vals: vec![0.0; consts.len()],
+            const_strs: vec![String::new(); consts.len()],
             consts,
             row: vec![0.0; signals.len()],
+            text_row: vec![String::new(); strings],
             visits,
             active: Vec::with_capacity(system.components.len()),
             next: vec![0; system.components.len()],
@@ -589,17 +627,7 @@ impl<'s> Runner<'s> {
                     Value::Real(v) => unit.set_real(&vr, &[*v]),
                     Value::Integer(v) => unit.set_integer(&vr, &[*v]),
                     Value::Boolean(v) => unit.set_boolean(&vr, &[*v]),
-                    Value::String(_) => Err(UnitError {
-                        component: comp.name.clone(),
-                        function: "fmi2SetString",
-                        time: t0,
-                        status: Status::Import,
-                        message: format!(
-                            "parameter `{}` is a string; mrsim sets only real, integer and \
-                             boolean parameters",
-                            port.name
-                        ),
-                    }),
+                    Value::String(v) => unit.set_string(&vr, &[v.as_str()]),
                 };
                 r.map_err(|e| at(e, &comp.name, t0))?;
             }
@@ -635,7 +663,15 @@ impl<'s> Runner<'s> {
                         .map_err(|e| at(e, name, t0))?;
                     f64::from(u8::from(v[0]))
                 }
-                _ => {
+                VarType::String => {
+                    let mut v = [String::new()];
+                    unit.get_string(&[vr], &mut v)
+                        .map_err(|e| at(e, name, t0))?;
+                    let [v] = v;
+                    self.const_strs[j] = v;
+                    f64::NAN
+                }
+                VarType::Real => {
                     let mut v = [0.0];
                     unit.get_real(&[vr], &mut v).map_err(|e| at(e, name, t0))?;
                     v[0]
@@ -669,6 +705,11 @@ impl<'s> Runner<'s> {
         if !o.boolean.0.is_empty() {
             let r = o.boolean.1..o.boolean.1 + o.boolean.0.len();
             unit.get_boolean(&o.boolean.0, &mut self.store.boolean[r])
+                .map_err(err)?;
+        }
+        if !o.string.0.is_empty() {
+            let r = o.string.1..o.string.1 + o.string.0.len();
+            unit.get_string(&o.string.0, &mut self.store.string[r])
                 .map_err(err)?;
         }
         Ok(())
@@ -719,6 +760,11 @@ impl<'s> Runner<'s> {
                 unit.get_boolean(&v.boolean.vrs, &mut v.boolean.scratch)
                     .map_err(err)?;
                 v.boolean.scatter(&mut self.store.boolean);
+            }
+            if !v.string.vrs.is_empty() {
+                unit.get_string(&v.string.vrs, &mut v.string.scratch)
+                    .map_err(err)?;
+                v.string.scatter(&mut self.store.string);
             }
         }
         Ok(())
@@ -800,14 +846,9 @@ impl<'s> Runner<'s> {
             k
         };
         self.stop = self.stop.min(end);
-        let clear = |b: &mut Inputs| {
-            b.real.vrs.clear();
-            b.int.vrs.clear();
-            b.boolean.vrs.clear();
-        };
-        clear(&mut self.comps[i].all);
+        self.comps[i].all.clear();
         for v in self.visits.iter_mut().filter(|v| v.component == i) {
-            clear(&mut v.inputs);
+            v.inputs.clear();
         }
         self.stats.terminations.push(Termination {
             component: self.comps[i].name.clone(),
@@ -819,19 +860,28 @@ impl<'s> Runner<'s> {
     }
 
     fn record(&mut self, recorder: &mut dyn Recorder, t: f64) -> Result<(), RunError> {
+        // The n-th String signal's text goes to text_row[n]; its number is NaN.
+        let mut n = 0;
+        let mut text = |s: &String| {
+            self.text_row[n].clone_from(s);
+            n += 1;
+            f64::NAN
+        };
         for (v, slot) in self.row.iter_mut().zip(&self.slots) {
             *v = match *slot {
                 Slot::Real(s) => self.store.real[s],
                 Slot::Int(s) => f64::from(self.store.int[s]),
                 Slot::Bool(s) => f64::from(u8::from(self.store.boolean[s])),
+                Slot::Str(s) => text(&self.store.string[s]),
                 Slot::InReal(c, p) => self.comps[c].all.real.vals[p],
                 Slot::InInt(c, p) => f64::from(self.comps[c].all.int.vals[p]),
                 Slot::InBool(c, p) => f64::from(u8::from(self.comps[c].all.boolean.vals[p])),
+                Slot::InStr(c, p) => text(&self.comps[c].all.string.vals[p]),
                 Slot::Const(j) => self.const_vals[j],
-                Slot::Nan => f64::NAN,
+                Slot::ConstStr(j) => text(&self.const_strs[j]),
             };
         }
-        recorder.sample(t, &self.row)?;
+        recorder.sample(t, &self.row, &self.text_row)?;
         self.stats.samples += 1;
         Ok(())
     }
@@ -852,6 +902,7 @@ mod tests {
     use crate::rational::Rational;
     use crate::recorder::{CsvRecorder, MemoryRecorder, select_signals};
     use crate::system::{Component, Connection, Port, Rate};
+    use crate::unit::Status;
     use std::cell::RefCell;
     use std::rc::Rc;
 
@@ -866,6 +917,7 @@ mod tests {
     struct Mock {
         name: String,
         terminated: bool,
+        text: String,
         u: Vec<f64>,
         x: Vec<f64>,
         outputs: Outputs,
@@ -928,6 +980,22 @@ mod tests {
         fn set_boolean(&mut self, _: &[u32], _: &[bool]) -> Result<(), UnitError> {
             Ok(())
         }
+        /// String input vr 300 (start ""), String output vr 400 = `name<input>`.
+        fn get_string(&mut self, vrs: &[u32], out: &mut [String]) -> Result<(), UnitError> {
+            for (o, &vr) in out.iter_mut().zip(vrs) {
+                *o = match vr {
+                    300 => self.text.clone(),
+                    _ => format!("{}<{}>", self.name, self.text),
+                };
+            }
+            Ok(())
+        }
+        fn set_string(&mut self, vrs: &[u32], values: &[&str]) -> Result<(), UnitError> {
+            if let Some((_, v)) = vrs.iter().zip(values).find(|(vr, _)| **vr == 300) {
+                self.text = v.to_string();
+            }
+            Ok(())
+        }
         fn do_step(&mut self, t: f64, h: f64) -> Result<Stepped, UnitError> {
             if self.terminated {
                 return Err(self.err("fmi2DoStep", t, "after termination".into()));
@@ -986,6 +1054,7 @@ mod tests {
             units.push(Box::new(Mock {
                 name: s.name.into(),
                 terminated: false,
+                text: String::new(),
                 u: vec![0.0; s.inputs],
                 x: s.x0,
                 outputs: s.outputs,
@@ -1425,6 +1494,60 @@ mod tests {
         assert!(completed_step(Some(9.1), 9.0, 0.2));
         assert!(!completed_step(Some(8.99), 9.0, 0.2));
         assert!(!completed_step(None, 9.0, 0.2));
+    }
+
+    #[test]
+    fn strings_flow_through_connections_within_the_instant_and_are_recorded() {
+        // a and b at 1/10 s, each with String input `s` and String output `t` = name<s> (direct
+        // feedthrough); a.t -> b.s, and a.s unconnected (its start value, "").
+        let log = Log::default();
+        let (mut sys, mut units) = build(
+            vec![
+                clock("a", Rate::Periodic(r(1, 10))),
+                clock("b", Rate::Periodic(r(1, 10))),
+            ],
+            &[],
+            &log,
+        );
+        let text = |name: &str, vr| Port {
+            ty: VarType::String,
+            ..port(name, vr)
+        };
+        for c in &mut sys.components {
+            c.inputs.push(text("s", 300));
+            c.outputs.push(text("t", 400));
+            c.output_dependencies.push(Some(vec![1]));
+        }
+        sys.components[1].parameters = vec![(text("s", 300), Value::String("set".into()))];
+        sys.connections.push(Connection {
+            from: (0, 1),
+            to: (1, 1),
+        });
+        let sched = Schedule::new(&sys, r(1, 10), r(2, 10), Algorithm::SampleHold).unwrap();
+        let names = ["b.t", "a.y0", "b.s", "a.s", "a.t"].map(String::from);
+        let signals = select_signals(&sys, &names).unwrap();
+        let mut rec = MemoryRecorder::default();
+        Runner::new(&sys, &sched, &signals)
+            .run(&mut units, &mut rec, RunOptions::default())
+            .unwrap();
+        assert_eq!(rec.time, [0.0, 0.1, 0.2]);
+        assert_eq!(rec.text_column("a.t").unwrap(), ["a<>"; 3]);
+        assert_eq!(rec.text_column("b.s").unwrap(), ["a<>"; 3]);
+        assert_eq!(
+            rec.text_column("b.t").unwrap(),
+            ["b<a<>>"; 3],
+            "resolved in the instant"
+        );
+        assert_eq!(rec.text_column("a.s").unwrap(), [""; 3]);
+        assert_eq!(rec.column("a.y0").unwrap()[0], 0.0);
+        assert!(rec.column("b.t").unwrap().iter().all(|v| v.is_nan()));
+        // Without names, strings are left out.
+        assert!(
+            select_signals(&sys, &[])
+                .unwrap()
+                .iter()
+                .all(|s| s.ty != VarType::String)
+        );
     }
 
     #[test]

@@ -31,7 +31,8 @@ pub struct Simulated {
     pub results: MemoryRecorder,
     /// Counts of events, steps and samples.
     pub stats: RunStats,
-    /// Warnings of the loader and the schedule, and FMUs that asked to end the run.
+    /// Warnings of the loader and the schedule, FMUs that asked to end the run, and the
+    /// String outputs a default recording leaves out.
     pub warnings: Vec<String>,
 }
 
@@ -61,6 +62,11 @@ pub fn simulate(path: &Path, options: &SimulateOptions) -> Result<Simulated, Str
     let mut warnings = loaded.warnings.clone();
     warnings.extend(schedule.warnings.iter().cloned());
     warnings.extend(stats.terminations.iter().map(|t| format!("{file}: {t}")));
+    if options.signals.is_empty()
+        && let Some(note) = crate::recorder::strings_left_out(system)
+    {
+        warnings.push(format!("{file}: {note}"));
+    }
     Ok(Simulated {
         results,
         stats,

@@ -15,7 +15,7 @@ pub enum VarType {
     Integer,
     /// fmi2Boolean.
     Boolean,
-    /// fmi2String (parameters only; never connected).
+    /// fmi2String: connected String to String, recorded when named in `--signals`.
     String,
 }
 

@@ -84,6 +84,10 @@ pub trait Unit {
     fn get_boolean(&mut self, vrs: &[u32], out: &mut [bool]) -> Result<(), UnitError>;
     /// fmi2SetBoolean.
     fn set_boolean(&mut self, vrs: &[u32], values: &[bool]) -> Result<(), UnitError>;
+    /// fmi2GetString: each value copied into `out` (the FMU's buffers are its own).
+    fn get_string(&mut self, vrs: &[u32], out: &mut [String]) -> Result<(), UnitError>;
+    /// fmi2SetString.
+    fn set_string(&mut self, vrs: &[u32], values: &[&str]) -> Result<(), UnitError>;
     /// fmi2DoStep from communication point `t` over `h` (noSetFMUStatePriorToCurrentPoint = true).
     /// After [`Stepped::Terminated`] only getters and `terminate` are called.
     fn do_step(&mut self, t: f64, h: f64) -> Result<Stepped, UnitError>;

@@ -5,6 +5,9 @@
 //! - `stair.c` (the Reference FMU Stair's behaviour): an FMU that asks to terminate ends the
 //!   run cleanly at the end of its last step, with the rows FMPy writes for Stair; a plain
 //!   fmi2Discard is still a failure, with every row before it on disk.
+//! - `echo.c` (y = prefix + u, Strings): String to String connections, String parameters from
+//!   the .ssd and `--param`, String columns quoted per RFC 4180, and the note a default
+//!   recording gives about the String outputs it leaves out.
 
 #[path = "load_util.rs"]
 mod util;
@@ -190,4 +193,134 @@ fn stair_discarding_without_terminating_is_a_failure_with_the_rows_before_it() {
             "{extra:?}"
         );
     }
+}
+
+/// The fields of an RFC 4180 CSV (quoted fields may hold commas, `""` and line breaks).
+fn parse_csv(text: &str) -> Vec<Vec<String>> {
+    let (mut rows, mut row, mut field) = (Vec::new(), Vec::new(), String::new());
+    let mut chars = text.chars().peekable();
+    let mut quoted = false;
+    while let Some(ch) = chars.next() {
+        match (quoted, ch) {
+            (true, '"') if chars.peek() == Some(&'"') => {
+                chars.next();
+                field.push('"');
+            }
+            (true, '"') => quoted = false,
+            (true, c) => field.push(c),
+            (false, '"') if field.is_empty() => quoted = true,
+            (false, ',') => row.push(std::mem::take(&mut field)),
+            (false, '\n') => {
+                row.push(std::mem::take(&mut field));
+                rows.push(std::mem::take(&mut row));
+            }
+            (false, c) => field.push(c),
+        }
+    }
+    assert!(
+        !quoted && field.is_empty() && row.is_empty(),
+        "complete rows only"
+    );
+    rows
+}
+
+/// a.y = a.prefix + a.u -> b.u, b.y = b.prefix + b.u; a.prefix holds a comma, quotes and a
+/// line break (from the .ssd), a.u is set with --param.
+fn echo_system(dir: &Path) -> Option<PathBuf> {
+    c_fmu(dir, "echo")?;
+    let ssd = r#"<?xml version="1.0" encoding="UTF-8"?>
+<ssd:SystemStructureDescription version="1.0" name="echoes"
+    xmlns:ssd="http://ssp-standard.org/SSP1/SystemStructureDescription"
+    xmlns:ssc="http://ssp-standard.org/SSP1/SystemStructureCommon"
+    xmlns:ssv="http://ssp-standard.org/SSP1/SystemStructureParameterValues">
+  <ssd:System name="echoes">
+    <ssd:Elements>
+      <ssd:Component name="a" source="echo.fmu">
+        <ssd:ParameterBindings><ssd:ParameterBinding><ssd:ParameterValues>
+          <ssv:ParameterSet version="1.0" name="p"><ssv:Parameters>
+            <ssv:Parameter name="prefix"><ssv:String value="he said &quot;hi, there&quot;&#10;"/></ssv:Parameter>
+          </ssv:Parameters></ssv:ParameterSet>
+        </ssd:ParameterValues></ssd:ParameterBinding></ssd:ParameterBindings>
+      </ssd:Component>
+      <ssd:Component name="b" source="echo.fmu"/>
+    </ssd:Elements>
+    <ssd:Connections>
+      <ssd:Connection startElement="a" startConnector="y" endElement="b" endConnector="u"/>
+    </ssd:Connections>
+  </ssd:System>
+  <ssd:DefaultExperiment startTime="0" stopTime="0.5"/>
+</ssd:SystemStructureDescription>
+"#;
+    let p = dir.join("echoes.ssd");
+    std::fs::write(&p, ssd).expect("ssd");
+    Some(p)
+}
+
+#[test]
+fn strings_are_connected_set_and_recorded_per_rfc_4180() {
+    let d = tempfile::tempdir().expect("tmp");
+    let Some(ssd) = echo_system(d.path()) else {
+        return;
+    };
+    let ssd = ssd.to_str().expect("utf-8 path");
+    let a_u = "x,\"y\"";
+    let a_y = format!("he said \"hi, there\"\n{a_u}");
+    let b_y = format!("b: {a_y}");
+    for extra in [&[][..], &["--isolate"][..]] {
+        let mut args = vec![
+            "run",
+            ssd,
+            "--output-interval",
+            "0.25",
+            "--param",
+            "b.prefix=b: ",
+            "--param",
+        ];
+        let param = format!("a.u={a_u}");
+        args.push(&param);
+        args.extend(["--signals", "a.y,b.u,b.y,a.u,*.length", "--out", "out.csv"]);
+        args.extend(extra);
+        let o = mrsim(d.path(), &args);
+        let err = stderr(&o);
+        assert_eq!(o.status.code(), Some(0), "{extra:?}: {err}");
+        assert!(
+            !err.contains("mrsim: info:"),
+            "strings were asked for: {err}"
+        );
+        let text = std::fs::read_to_string(d.path().join("out.csv")).expect("csv");
+        // The String fields are quoted (comma, quotes, line break), quotes doubled.
+        assert!(
+            text.contains("\"he said \"\"hi, there\"\"\nx,\"\"y\"\"\""),
+            "{text}"
+        );
+        let rows = parse_csv(&text);
+        assert_eq!(
+            rows[0],
+            ["time", "a.y", "b.u", "b.y", "a.u", "a.length", "b.length"]
+        );
+        assert_eq!(rows.len(), 4, "header and t = 0, 0.25, 0.5");
+        for (k, row) in rows[1..].iter().enumerate() {
+            let t = (k as f64 * 0.25).to_string();
+            let (ay, by) = (a_y.len().to_string(), b_y.len().to_string());
+            assert_eq!(
+                row,
+                &[t.as_str(), &a_y, &a_y, &b_y, a_u, &ay, &by],
+                "{extra:?}: row {k}"
+            );
+        }
+    }
+    // Without --signals: the numbers only, and one note naming the String outputs left out.
+    let o = mrsim(d.path(), &["run", ssd, "--out", "default.csv"]);
+    let err = stderr(&o);
+    assert_eq!(o.status.code(), Some(0), "{err}");
+    let notes = lines(&err, "mrsim: info:");
+    assert_eq!(
+        notes,
+        [format!(
+            "mrsim: info: {ssd}: String outputs are recorded only when --signals names them; \
+             not recorded: a.y, b.y"
+        )]
+    );
+    let text = std::fs::read_to_string(d.path().join("default.csv")).expect("csv");
+    assert_eq!(text.lines().next(), Some("time,a.length,b.length"));
 }

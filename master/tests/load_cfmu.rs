@@ -136,10 +136,14 @@ fn status_policy_and_messages() {
         &["a.s=hello".parse().expect("p")],
     )
     .expect("load");
-    assert!(
-        l.system.components[0].parameters.is_empty(),
-        "String parameters are set by load"
+    assert_eq!(
+        l.system.components[0].parameters.len(),
+        1,
+        "String parameters are set by the runner, like the others"
     );
+    l.units[0]
+        .set_string(&[2], &["hello"])
+        .expect("fmi2SetString");
     let mut v = [0.0; 2];
     l.units[0].get_real(&[0, 1], &mut v).expect("get");
     assert_eq!(v[1], 2.0, "two live instances");

@@ -19,7 +19,7 @@ fn set_params(l: &mut mrsim::load::Loaded) {
                 Value::Real(x) => u.set_real(&[port.vr], &[*x]).expect("set_real"),
                 Value::Integer(n) => u.set_integer(&[port.vr], &[*n]).expect("set_integer"),
                 Value::Boolean(b) => u.set_boolean(&[port.vr], &[*b]).expect("set_boolean"),
-                Value::String(_) => {} // set by load
+                Value::String(s) => u.set_string(&[port.vr], &[s]).expect("set_string"),
             }
         }
     }

@@ -77,10 +77,11 @@ functions!(
     fmi2SetBoolean: fmi2SetBooleanTYPE,
     fmi2SetString: fmi2SetStringTYPE,
     fmi2DoStep: fmi2DoStepTYPE;
-    // Needed only by FMUs that use them: termination after fmi2Discard.
+    // Needed only by FMUs that use them: termination after fmi2Discard, String outputs.
     optional:
     fmi2GetBooleanStatus: fmi2GetBooleanStatusTYPE,
     fmi2GetRealStatus: fmi2GetRealStatusTYPE,
+    fmi2GetString: fmi2GetStringTYPE,
 );
 
 /// A loaded FMU library with its functions.
@@ -581,28 +582,6 @@ impl FmuUnit {
         let ok = matches!(s, sys::fmi2Status_fmi2OK | sys::fmi2Status_fmi2Warning);
         (ok && t.is_finite()).then_some(t)
     }
-
-    /// fmi2SetString (parameters before initialisation; allocates).
-    pub fn set_string(&mut self, vrs: &[u32], values: &[&str]) -> Result<(), UnitError> {
-        const F: &str = "fmi2SetString";
-        self.usable(F)?;
-        self.lengths(F, vrs.len(), values.len())?;
-        let owned: Vec<CString> = values
-            .iter()
-            .map(|v| CString::new(*v))
-            .collect::<Result<_, _>>()
-            .map_err(|_| {
-                self.error(
-                    F,
-                    Status::Import,
-                    "a string value contains a NUL byte".into(),
-                )
-            })?;
-        let ptrs: Vec<sys::fmi2String> = owned.iter().map(|s| s.as_ptr()).collect();
-        // SAFETY: `c` is a live instance; both arrays have vrs.len() elements and outlive the call.
-        let s = unsafe { (self.fns.fmi2SetString)(self.c, vrs.as_ptr(), vrs.len(), ptrs.as_ptr()) };
-        self.check(F, s)
-    }
 }
 
 /// Chunk size for converting between `bool` and fmi2Boolean without allocating.
@@ -709,6 +688,60 @@ impl Unit for FmuUnit {
             // SAFETY: `c` is live; `v` has v.len() elements and `buf` at least as many.
             let s = unsafe { (self.fns.fmi2SetBoolean)(self.c, v.as_ptr(), v.len(), buf.as_ptr()) };
             self.check(F, s)?;
+        }
+        Ok(())
+    }
+
+    /// fmi2SetString (allocates: the values are copied into NUL-terminated strings).
+    fn set_string(&mut self, vrs: &[u32], values: &[&str]) -> Result<(), UnitError> {
+        const F: &str = "fmi2SetString";
+        self.usable(F)?;
+        self.lengths(F, vrs.len(), values.len())?;
+        let owned: Vec<CString> = values
+            .iter()
+            .map(|v| CString::new(*v))
+            .collect::<Result<_, _>>()
+            .map_err(|_| {
+                self.error(
+                    F,
+                    Status::Import,
+                    "a string value contains a NUL byte".into(),
+                )
+            })?;
+        let ptrs: Vec<sys::fmi2String> = owned.iter().map(|s| s.as_ptr()).collect();
+        // SAFETY: `c` is a live instance; both arrays have vrs.len() elements and outlive the call.
+        let s = unsafe { (self.fns.fmi2SetString)(self.c, vrs.as_ptr(), vrs.len(), ptrs.as_ptr()) };
+        self.check(F, s)
+    }
+
+    /// fmi2GetString (allocates): each string copied before the next call can invalidate it.
+    fn get_string(&mut self, vrs: &[u32], out: &mut [String]) -> Result<(), UnitError> {
+        const F: &str = "fmi2GetString";
+        self.usable(F)?;
+        self.lengths(F, vrs.len(), out.len())?;
+        let Some(get) = self.fns.fmi2GetString else {
+            return Err(self.error(
+                F,
+                Status::Import,
+                "the FMU does not export fmi2GetString, so its String outputs cannot be read"
+                    .into(),
+            ));
+        };
+        let mut ptrs: Vec<sys::fmi2String> = vec![std::ptr::null(); vrs.len()];
+        // SAFETY: `c` is live; `vrs` and `ptrs` both have vrs.len() elements.
+        let s = unsafe { get(self.c, vrs.as_ptr(), vrs.len(), ptrs.as_mut_ptr()) };
+        self.check(F, s)?;
+        for ((o, &p), &vr) in out.iter_mut().zip(&ptrs).zip(vrs) {
+            if p.is_null() {
+                return Err(self.error(
+                    F,
+                    Status::Import,
+                    format!("the FMU returned a NULL string for valueReference {vr}"),
+                ));
+            }
+            o.clear();
+            // SAFETY: the FMU returned a NUL-terminated string, valid until its next call.
+            o.push_str(&unsafe { text(p) });
         }
         Ok(())
     }
