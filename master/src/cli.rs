@@ -427,7 +427,7 @@ fn info(args: &FileArgs) -> Result<(), Failure> {
             Rate::Periodic(p) => format!("periodic, period {}", seconds(p)),
         };
         let (fmu, from) = loaded.components.get(i).map_or((String::new(), ""), |ci| {
-            (ci.fmu.path.display().to_string(), ci.rate_source)
+            (ci.fmu.path.display().to_string(), ci.rate_source.as_str())
         });
         let _ = writeln!(out, "  {}: {rate} (from {from}; {fmu})", c.name);
         let _ = writeln!(out, "    inputs:  {}", port_list(&c.inputs));

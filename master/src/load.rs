@@ -1,11 +1,24 @@
 //! `load`: a .ssd, .ssp or single .fmu -> a validated [`System`] plus one instantiated
 //! [`Unit`] per component. `validate` does the same without loading any binary.
 //!
-//! Rate of a component, first that applies: the .ssd's `org.delta-cosim.rate` annotation >
-//! libcosim's `osp:StepSizeHint` (recovered with [`Rational::from_f64`]) > the FMU's own
-//! `<VendorAnnotations><Tool name="delta-cosim">` period > DefaultExperiment stepSize when the
-//! FMU says `canHandleVariableCommunicationStepSize="false"` > continuous.
 //! Parameter precedence: FMU start < .ssd ParameterBindings < `--param`.
+//!
+//! Rate of a component (`component_rate`, the one place for these rules), the first that
+//! applies:
+//! 1. an explicit rate in the .ssd: its `org.delta-cosim.rate` annotation, else libcosim's
+//!    `osp:StepSizeHint` (recovered with [`Rational::from_f64`]);
+//! 2. the effective value of the parameter that the FMU's
+//!    `<VendorAnnotations><Tool name="delta-cosim">` names as setting its period
+//!    (`parameter="period"`, seconds; recovered with [`Rational::from_f64`], or exact when
+//!    `--param` writes it as a fraction such as `1/125`);
+//! 3. that annotation's `period`;
+//! 4. DefaultExperiment stepSize when the FMU says
+//!    `canHandleVariableCommunicationStepSize="false"`;
+//! 5. continuous.
+//!
+//! An explicit .ssd rate that differs from the parameter's effective value, and a parameter
+//! value that is not a positive finite period, are errors (bad input): the FMU would tick at
+//! one rate while mrsim steps it at another.
 
 use std::collections::HashMap;
 use std::fmt;
@@ -330,8 +343,9 @@ pub struct ComponentInfo {
     pub name: String,
     /// The FMU (path, model description with variables and units).
     pub fmu: Arc<Fmu>,
-    /// Where the rate came from (e.g. "dc:Rate annotation", "DefaultExperiment stepSize").
-    pub rate_source: &'static str,
+    /// Where the rate came from (e.g. "dc:Rate annotation", "parameter `period`, --param
+    /// camera.period=0.008").
+    pub rate_source: String,
 }
 
 /// A resolved system without instances (`mrsim validate`, `mrsim info`).
@@ -609,7 +623,6 @@ fn resolve(
                 ));
             }
         }
-        let (rate, rate_source) = component_rate(file, sc, md)?;
         let inputs: Vec<usize> = (0..md.variables.len())
             .filter(|&i| md.variables[i].causality == Causality::Input)
             .collect();
@@ -632,7 +645,8 @@ fn resolve(
             .collect();
         components.push(Component {
             name: sc.name.clone(),
-            rate,
+            // Set with the parameters below: the rate may depend on one.
+            rate: Rate::Continuous,
             inputs: inputs.iter().map(|&i| port(md, i)).collect(),
             outputs: outputs.iter().map(|&i| port(md, i)).collect(),
             output_dependencies,
@@ -641,7 +655,7 @@ fn resolve(
         infos.push(ComponentInfo {
             name: sc.name.clone(),
             fmu: Arc::clone(fmu),
-            rate_source,
+            rate_source: String::new(),
         });
         ios.push(Io { inputs, outputs });
     }
@@ -741,7 +755,7 @@ fn resolve(
     }
 
     // Parameters: .ssd component bindings, then .ssd system bindings, then --param.
-    let mut params: Vec<Vec<(usize, Value)>> = vec![Vec::new(); components.len()];
+    let mut params: Vec<Vec<Bound>> = vec![Vec::new(); components.len()];
     let mut apply =
         |ci: usize, var: &str, value: ParamText<'_>, origin: &str| -> Result<(), LoadError> {
             let md = &fmus[ci].model;
@@ -770,10 +784,22 @@ fn resolve(
             if v.variability == Variability::Constant {
                 return Err(bad("the variable is a constant".into()));
             }
+            // A fraction `a/b` for a Real is kept exact (a period may come from it).
+            let exact = match value {
+                ParamText::Text(t) if v.ty == VarType::Real && t.contains('/') => {
+                    Rational::parse(t).ok()
+                }
+                _ => None,
+            };
             let value = value.typed(v.ty).map_err(bad)?;
             let list = &mut params[ci];
-            list.retain(|(i, _)| *i != vi);
-            list.push((vi, value));
+            list.retain(|b| b.var != vi);
+            list.push(Bound {
+                var: vi,
+                value,
+                origin: origin.to_string(),
+                exact,
+            });
             Ok(())
         };
     for (ci, sc) in ssd.components.iter().enumerate() {
@@ -813,9 +839,12 @@ fn resolve(
         apply(ci, var, ParamText::Text(&o.value), &origin)?;
     }
     for (ci, list) in params.into_iter().enumerate() {
+        let (rate, source) = component_rate(file, &ssd.components[ci], &fmus[ci], &list)?;
+        components[ci].rate = rate;
+        infos[ci].rate_source = source;
         components[ci].parameters = list
             .into_iter()
-            .map(|(vi, v)| (port(&fmus[ci].model, vi), v))
+            .map(|b| (port(&fmus[ci].model, b.var), b.value))
             .collect();
     }
 
@@ -860,6 +889,7 @@ fn split_target<'a>(index: &HashMap<&str, usize>, name: &'a str) -> Option<(usiz
 }
 
 /// A parameter value before its variable's type is known.
+#[derive(Clone, Copy)]
 enum ParamText<'a> {
     Value(&'a Value),
     Text(&'a str),
@@ -888,9 +918,15 @@ impl ParamText<'_> {
             (Self::Text(t), VarType::Real) => t
                 .parse::<f64>()
                 .ok()
+                .or_else(|| {
+                    Rational::parse(t)
+                        .ok()
+                        .filter(|_| t.contains('/'))
+                        .map(Rational::to_f64)
+                })
                 .filter(|x| x.is_finite())
                 .map(Value::Real)
-                .ok_or_else(|| format!("`{t}` is not a finite real number")),
+                .ok_or_else(|| format!("`{t}` is not a finite real number or a fraction a/b")),
             (Self::Text(t), VarType::Integer) => t
                 .parse::<i32>()
                 .map(Value::Integer)
@@ -904,12 +940,98 @@ impl ParamText<'_> {
     }
 }
 
-/// The rate rules of the module doc, with the rule that decided.
+/// A parameter value as applied: the variable, its value, where it came from, and the exact
+/// fraction when `--param` wrote one (`1/125`).
+#[derive(Debug, Clone)]
+struct Bound {
+    var: usize,
+    value: Value,
+    origin: String,
+    exact: Option<Rational>,
+}
+
+/// `x` as the CSV writes it: shortest round trip, exponent form when tiny or huge.
+fn num(x: f64) -> String {
+    let mut s = String::new();
+    crate::recorder::write_f64(&mut s, x);
+    s
+}
+
+/// `1/125 s = 0.008 s`, `2 s`.
+fn secs(r: Rational) -> String {
+    if r.den() == 1 {
+        format!("{r} s")
+    } else {
+        format!("{r} s = {} s", r.to_f64())
+    }
+}
+
+/// The period set by the FMU's period parameter (index `vi`), from its effective value
+/// (`bound` overrides the FMU's start value), and a description naming the parameter, the
+/// value and where it came from.
+fn parameter_period(
+    bad: &dyn Fn(String) -> LoadError,
+    component: &str,
+    fmu: &Fmu,
+    vi: usize,
+    bound: &[Bound],
+) -> Result<(Rational, String), LoadError> {
+    let v = &fmu.model.variables[vi];
+    let fmu_name = fmu.path.file_name().map_or_else(
+        || fmu.path.display().to_string(),
+        |n| n.to_string_lossy().into_owned(),
+    );
+    let (x, exact, origin) = match bound.iter().find(|b| b.var == vi) {
+        Some(Bound {
+            value: Value::Real(x),
+            exact,
+            origin,
+            ..
+        }) => (*x, *exact, origin.clone()),
+        _ => {
+            let start = v.start.as_deref().unwrap_or("");
+            let x = start.trim().parse::<f64>().map_err(|_| {
+                bad(format!(
+                    "parameter `{}` sets this FMU's period, but its start value `{start}` in \
+                     {fmu_name} is not a number; set it in the .ssd or with --param",
+                    v.name
+                ))
+            })?;
+            (x, None, format!("its start value in {fmu_name}"))
+        }
+    };
+    if !(x.is_finite() && x > 0.0) {
+        return Err(bad(format!(
+            "parameter `{}` = {} s ({origin}) sets this FMU's period and is not a positive \
+             finite number of seconds",
+            v.name,
+            num(x)
+        )));
+    }
+    let p = match exact {
+        Some(p) => p,
+        None => Rational::from_f64(x, MAX_PERIOD_DEN).map_err(|e| {
+            bad(format!(
+                "parameter `{}` = {} s ({origin}) sets this FMU's period, which mrsim keeps \
+                 exact: {e}; write it as a fraction, e.g. --param {component}.{}=1/125",
+                v.name,
+                num(x),
+                v.name
+            ))
+        })?,
+    };
+    Ok((p, format!("parameter `{}` ({origin})", v.name)))
+}
+
+/// The rate rules of the module doc, with where the rate came from; `bound` are the
+/// component's parameter values from the .ssd and `--param`.
 fn component_rate(
     file: &Path,
     sc: &SsdComponent,
-    md: &ModelDescription,
-) -> Result<(Rate, &'static str), LoadError> {
+    fmu: &Fmu,
+    bound: &[Bound],
+) -> Result<(Rate, String), LoadError> {
+    let md = &fmu.model;
     let bad = |message: String| LoadError::BadPeriod {
         file: file.to_path_buf(),
         component: sc.name.clone(),
@@ -923,21 +1045,44 @@ fn component_rate(
             .or_else(|_| Rational::parse(text))
             .map_err(|e| bad(format!("{what} {text}: {e}")))
     };
-    let (p, source) = if let Some(p) = sc.rate {
-        (p, "dc:Rate annotation")
+    let explicit = if let Some(p) = sc.rate {
+        Some((p, "dc:Rate annotation"))
     } else if let Some((x, text)) = &sc.step_size_hint {
-        (
+        Some((
             from_float(*x, text, "osp:StepSizeHint")?,
             "osp:StepSizeHint",
-        )
+        ))
+    } else {
+        None
+    };
+    let from_parameter = md
+        .period_parameter
+        .map(|vi| parameter_period(&bad, &sc.name, fmu, vi, bound))
+        .transpose()?;
+    let (p, source) = if let Some((p, source)) = explicit {
+        match from_parameter {
+            Some((q, from)) if q != p => {
+                return Err(bad(format!(
+                    "the .ssd's {source} gives period {}, but {from} sets this FMU's period \
+                     (its delta-cosim vendor annotation says so) to {}; make them agree or \
+                     remove one",
+                    secs(p),
+                    secs(q)
+                )));
+            }
+            Some((_, from)) => (p, format!("{source}, agreeing with {from}")),
+            None => (p, source.to_string()),
+        }
+    } else if let Some(from) = from_parameter {
+        from
     } else if let Some(p) = md.period {
-        (p, "FMU vendor annotation")
+        (p, "FMU vendor annotation".to_string())
     } else if !md.co_simulation.can_handle_variable_communication_step_size {
         let de = md.default_experiment.as_ref();
         match de.and_then(|d| d.step_size.zip(d.step_size_text.clone())) {
             Some((x, text)) => (
                 from_float(x, &text, "DefaultExperiment stepSize")?,
-                "DefaultExperiment stepSize",
+                "DefaultExperiment stepSize".to_string(),
             ),
             None => {
                 return Err(bad(format!(
@@ -949,7 +1094,7 @@ fn component_rate(
             }
         }
     } else {
-        return Ok((Rate::Continuous, "continuous (variable step)"));
+        return Ok((Rate::Continuous, "continuous (variable step)".to_string()));
     };
     if p.num() <= 0 {
         return Err(bad(format!("period {p} s ({source}) is not positive")));

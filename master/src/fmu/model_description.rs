@@ -157,6 +157,9 @@ pub struct ModelDescription {
     pub outputs: Vec<OutputDependency>,
     /// Exact period from `<VendorAnnotations><Tool name="delta-cosim">`, if given.
     pub period: Option<Rational>,
+    /// The Real parameter (seconds) that sets the FMU's period, from the same annotation's
+    /// `parameter` attribute: its index in `variables`.
+    pub period_parameter: Option<usize>,
 }
 
 impl ModelDescription {
@@ -440,6 +443,8 @@ mod raw {
         pub name: Option<String>,
         #[serde(rename = "@period")]
         pub period: Option<String>,
+        #[serde(rename = "@parameter")]
+        pub parameter: Option<String>,
         #[serde(rename = "Rate", alias = "dc:Rate", alias = "Period")]
         pub rate: Option<PeriodElem>,
     }
@@ -448,6 +453,8 @@ mod raw {
     pub struct PeriodElem {
         #[serde(rename = "@period", alias = "@value")]
         pub period: Option<String>,
+        #[serde(rename = "@parameter")]
+        pub parameter: Option<String>,
     }
 }
 
@@ -656,7 +663,7 @@ fn convert(raw: raw::Md, file: &Path) -> Result<ModelDescription, LoadError> {
         });
     }
 
-    let mut period = None;
+    let (mut period, mut period_parameter) = (None, None);
     for tool in raw
         .vendor_annotations
         .map(|v| v.tools)
@@ -664,14 +671,30 @@ fn convert(raw: raw::Md, file: &Path) -> Result<ModelDescription, LoadError> {
         .into_iter()
         .filter(|t| t.name.as_deref() == Some(TOOL_NAME))
     {
-        let text = tool.period.or_else(|| tool.rate.and_then(|r| r.period));
-        if let Some(text) = text {
-            let el = format!("VendorAnnotations/Tool[@name=\"{TOOL_NAME}\"]");
+        let el = format!("VendorAnnotations/Tool[@name=\"{TOOL_NAME}\"]");
+        let (rate_period, rate_parameter) =
+            tool.rate.map_or((None, None), |r| (r.period, r.parameter));
+        if let Some(text) = tool.period.or(rate_period) {
             let p = Rational::parse(&text).map_err(|e| cx.err(&el, format!("period: {e}")))?;
             if p.num() <= 0 {
                 return Err(cx.err(&el, format!("period {p} is not positive")));
             }
             period = Some(p);
+        }
+        if let Some(name) = tool.parameter.or(rate_parameter) {
+            let i = variables.iter().position(|v| v.name == name);
+            let Some(i) = i.filter(|&i| {
+                variables[i].ty == VarType::Real && variables[i].causality == Causality::Parameter
+            }) else {
+                return Err(cx.err(
+                    &el,
+                    format!(
+                        "parameter=\"{name}\" does not name a Real variable with \
+                         causality=\"parameter\" of this FMU"
+                    ),
+                ));
+            };
+            period_parameter = Some(i);
         }
     }
 
@@ -687,6 +710,7 @@ fn convert(raw: raw::Md, file: &Path) -> Result<ModelDescription, LoadError> {
         variables,
         outputs,
         period,
+        period_parameter,
     })
 }
 
