@@ -40,6 +40,7 @@ fn c_binaries() -> &'static Option<Vec<(&'static str, PathBuf)>> {
             "NULL_INSTANCE",
             "NO_DOSTEP",
             "DISCARD",
+            "DISCARD_STATUS_ERROR",
             "ERROR",
             "FATAL",
             "NAN",
@@ -429,6 +430,18 @@ fn cases() -> Vec<Case> {
                 "fmi2Discard",
                 "t = 0.3 s",
                 "does not export fmi2GetBooleanStatus, so mrsim takes it as not terminated",
+            ],
+            fails_at: Some(Until::Through(0.3)),
+        },
+        Case {
+            name: "fmi2DoStep returns fmi2Discard, fmi2GetBooleanStatus fails",
+            make: |d| c_system(d, "DISCARD_STATUS_ERROR"),
+            code: 1,
+            words: &[
+                "component `c`",
+                "fmi2DoStep returned fmi2Discard at t = 0.3 s",
+                "fmi2GetBooleanStatus(fmi2Terminated) returned fmi2Error (status 3 unavailable), \
+                 so mrsim takes the FMU as not terminated",
             ],
             fails_at: Some(Until::Through(0.3)),
         },

@@ -61,7 +61,7 @@ fmi2Status fmi2SetString(fmi2Component c, const fmi2ValueReference *vr, size_t n
 fmi2Status fmi2DoStep(fmi2Component c, double t, double h, fmi2Boolean no) {
   Inst *i = c;
   if (LATE(t)) {
-#if defined(MODE_DISCARD)
+#if defined(MODE_DISCARD) || defined(MODE_DISCARD_STATUS_ERROR)
     LOG(i, fmi2Discard, "logStatusDiscard", "cannot step from t=%g", t);
     return fmi2Discard;
 #elif defined(MODE_ERROR)
@@ -77,5 +77,14 @@ fmi2Status fmi2DoStep(fmi2Component c, double t, double h, fmi2Boolean no) {
   }
   i->t = t + h;
   return fmi2OK;
+}
+#endif
+#ifdef MODE_DISCARD_STATUS_ERROR
+/* Asked whether it wants to terminate, it fails: mrsim must take it as not terminated. */
+fmi2Status fmi2GetBooleanStatus(fmi2Component c, fmi2StatusKind k, fmi2Boolean *v) {
+  Inst *i = c;
+  LOG(i, fmi2Error, "logStatusError", "status %d unavailable", (int)k);
+  *v = 1;
+  return fmi2Error;
 }
 #endif
