@@ -458,6 +458,10 @@ impl Estimator {
     }
 
     /// Feeds a world position measured at `t`; returns (p̂, v̂) once two frames exist.
+    /// The frame of the last update again (same capture time: no new frame this tick, as a
+    /// master that samples the camera just before its release delivers) changes nothing and
+    /// returns the current estimate, which the controller predicts forward to its tick.
+    /// An older frame is an error.
     fn update(
         &mut self,
         kind: VelocityEstimator,
@@ -469,7 +473,10 @@ impl Estimator {
             return Ok(None);
         };
         let dt = t - t_prev;
-        if dt.is_nan() || dt <= TIME_MATCH {
+        if dt.abs() <= TIME_MATCH {
+            return Ok(self.filtered);
+        }
+        if dt.is_nan() || dt < 0.0 {
             return Err(VcError::FrameOrder {
                 t_capture: t,
                 t_previous: t_prev,
@@ -1141,6 +1148,11 @@ mod tests {
             filtered: None,
         };
         est.update(kinds[0], 1.0, Vector3::zeros()).expect("first");
+        // The same frame again: still no estimate; after a second frame, a repeat returns
+        // the estimate unchanged; an older frame is an error.
+        assert_eq!(est.update(kinds[0], 1.0, Vector3::zeros()), Ok(None));
+        let e = est.update(kinds[0], 1.5, Vector3::x()).expect("second");
+        assert_eq!(est.update(kinds[0], 1.5, Vector3::x()), Ok(e));
         assert!(matches!(
             est.update(kinds[0], 1.0, Vector3::zeros()),
             Err(VcError::FrameOrder { .. })

@@ -4,15 +4,13 @@ libcosim runs in a subprocess (libcosim_run.py): it segfaults on some inputs, an
 holds the quantisation warnings and the FMUs' messages, goes to the process's stdout/stderr.
 
 Measured facts (fmi-notes.md §4 has the parser/algorithm references):
-- a component's step is factor * base with factor = floor(hint / base): robotenis.ssp's 1/120 s
-  hint with base 0.0005 s becomes 16 * 0.5 ms = 0.008 s, i.e. 125 Hz instead of 120 Hz;
-- our periodic FMUs (camera, visual_controller, trajectory_planner) have a period of 1/120 s by
-  default (a fixed `period` parameter), so they reject that 8 ms fmi2DoStep: libcosim cannot run
-  robotenis.ssp as packaged (the run stops at t = 0). No base step helps: 1/120 and 1/2000 s share no nanosecond grid
-  (their gcd 1/6000 s is truncated to 166666 ns);
+- a component's step is factor * base with factor = floor(hint / base): a 1/120 s hint with base
+  0.0005 s becomes 16 * 0.5 ms = 0.008 s, i.e. 125 Hz instead of 120 Hz. The shipped .ssp files
+  carry no hints (test_every_master.py runs them): libcosim steps every FMU at its base step and
+  the periodic FMUs tick on their own exact clocks;
 - a connection transfers only every lcm(f_src, f_dst) base steps;
-- with the three at period = 8 ms (dc:Rate 1/125, osp:StepSizeHint 0.008, ssv ParameterBinding
-  period = 0.008, which libcosim applies) libcosim runs robotenis and transfers at the same
+- with the three at period = 8 ms (ssv ParameterBinding period = 0.008, which libcosim applies
+  and mrsim schedules, osp:StepSizeHint 0.008) libcosim runs robotenis and transfers at the same
   instants as mrsim's jacobi (lcm(1, 16) = 16 base steps); the visual loop amplifies libcosim's
   ulp-level t/h differences from 1e-15 to ~1e-3 rad over 1 s (numbers in the test);
 - with commensurate rates (the joint loop at 0.5 ms) libcosim equals mrsim --algorithm jacobi up to
@@ -42,23 +40,6 @@ def libcosim(ssp, stop, signals, tmp_path):
     log = run.stdout + run.stderr
     assert run.returncode == 0, f"libcosim_run exited {run.returncode}:\n{log[-3000:]}"
     return json.loads(out.read_text()), log
-
-
-def test_libcosim_quantises_robotenis_rates_to_8_ms_and_the_periodic_fmus_refuse_it(fmu_dir, tmp_path):
-    res, log = libcosim(fmu_dir / "robotenis.ssp", 1.0, ["delta.theta[1]", "camera.t_capture"], tmp_path)
-    for comp in ("camera", "visual_controller", "planner"):
-        assert f"Effective step size for {comp} will be 0.008 s instead of configured value 0.00833333 s" in log
-    # The 1/120 s FMUs each receive fmi2DoStep(h = 0.008) and answer fmi2Error; the step sizes
-    # libcosim passed are read back from their messages (printed %.17g).
-    steps = [float(h) for h in re.findall(
-        r"communication step size ([0-9.eE+-]+) differs from the period 0.0083333333333333332", log)]
-    assert len(steps) == 3, log[-3000:]
-    # 16 base steps of 0.5 ms: exactly the double 0.008 (printed 0.0080000000000000002).
-    assert steps == [0.008] * 3
-    # The run ends in the error state at t = 0 and records nothing.
-    assert res["ok"] is False
-    assert res["time"] == 0.0
-    assert res["signals"]["camera.t_capture"]["t"] == []
 
 
 def _first_order_pair(fmu_dir, tmp_path, name, hint_a, hint_b, base):
@@ -184,38 +165,39 @@ VISUAL = ("camera", "visual_controller", "planner")
 
 def _robotenis_at(fmu_dir, tmp_path, period: F):
     """robotenis.ssp with camera, visual_controller and planner at `period` instead of 1/120 s:
-    their dc:Rate (mrsim) and osp:StepSizeHint (libcosim) annotations, and a `period`
-    ParameterBinding (read by both) so that the FMUs accept that step."""
+    a `period` ParameterBinding (read by both masters; mrsim schedules the parameter the FMU's
+    Rate annotation names) and, for libcosim, an osp:StepSizeHint so that it steps them at
+    that period (the shipped file has none: libcosim steps every FMU at its base step)."""
     import xml.etree.ElementTree as ET
 
     from interop_util import NS, extract_ssp
 
     d = tmp_path / "robotenis_8ms"
     ssd = extract_ssp(fmu_dir / "robotenis.ssp", d)
-    ns = dict(NS, dc="urn:delta-cosim:ssp:rate")
-    for prefix, uri in ns.items():
+    for prefix, uri in NS.items():
         ET.register_namespace(prefix, uri)  # libcosim matches the literal prefixes
+    ET.register_namespace("oms", "https://raw.githubusercontent.com/OpenModelica/OMSimulator/master/schema/oms.xsd")
     tree = ET.parse(ssd)
-    q = lambda tag: "{%s}%s" % (ns[tag.split(":")[0]], tag.split(":")[1])  # noqa: E731
+    q = lambda tag: "{%s}%s" % (NS[tag.split(":")[0]], tag.split(":")[1])  # noqa: E731
     for comp in tree.getroot().iterfind("ssd:System/ssd:Elements/ssd:Component", NS):
         name = comp.get("name")
         if name not in VISUAL:
             continue
-        comp.find("ssd:Annotations//dc:Rate", ns).set("period", f"{period.numerator}/{period.denominator}")
-        comp.find("ssd:Annotations//osp:StepSizeHint", ns).set("value", repr(float(period)))
         connectors = comp.find("ssd:Connectors", NS)
         c = ET.SubElement(connectors, q("ssd:Connector"), name="period", kind="parameter")
         ET.SubElement(c, q("ssc:Real"))
         params = comp.find("ssd:ParameterBindings/ssd:ParameterBinding/ssd:ParameterValues/"
                            "ssv:ParameterSet/ssv:Parameters", NS)
-        if params is None:  # camera and planner have none: a binding before the Annotations
-            pb = ET.Element(q("ssd:ParameterBindings"))
-            comp.insert(list(comp).index(comp.find("ssd:Annotations", NS)), pb)
+        if params is None:  # camera and planner have none
+            pb = ET.SubElement(comp, q("ssd:ParameterBindings"))
             vals = ET.SubElement(ET.SubElement(pb, q("ssd:ParameterBinding")), q("ssd:ParameterValues"))
             pset = ET.SubElement(vals, q("ssv:ParameterSet"), version="1.0", name=name)
             params = ET.SubElement(pset, q("ssv:Parameters"))
         p = ET.SubElement(params, q("ssv:Parameter"), name="period")
         ET.SubElement(p, q("ssv:Real"), value=repr(float(period)))
+        ann = ET.SubElement(ET.SubElement(comp, q("ssd:Annotations")), q("ssc:Annotation"),
+                            type="com.opensimulationplatform")
+        ET.SubElement(ann, q("osp:StepSizeHint"), value=repr(float(period)))
     tree.write(ssd, xml_declaration=True, encoding="UTF-8")
     return zip_ssp(d, tmp_path / "robotenis_8ms.ssp")
 
@@ -252,13 +234,15 @@ def test_libcosim_runs_the_commensurate_8_ms_robotenis_and_agrees_with_mrsim_jac
         idx = np.rint(t * 2000).astype(int)
         np.testing.assert_array_equal(idx, np.arange(2000))
         d = np.abs(v - mr[s][idx])
-        diffs[s] = (float(d[t <= 0.3].max()), float(d.max()))
+        diffs[s] = (float(d[t <= 0.2].max()), float(d[t <= 0.3].max()), float(d.max()))
         # The only difference is libcosim's ulp-wobbling t and h (as on the joint loop), and the
         # visual loop amplifies it about tenfold every 35 ms: measured on tau[1] 4.4e-15 N.m by
         # 0.1 s, 2.2e-10 by 0.3 s, 2.7e-9 by 0.4 s, 3.5e-5 by 0.6 s, 9.3 N.m by 1 s; on theta[1]
-        # 3.7e-14 rad by 0.3 s, 1.3e-3 by 1 s. Brief's 1e-9 holds up to 0.3 s.
-        np.testing.assert_allclose(v[t <= 0.3], mr[s][idx][t <= 0.3], rtol=0, atol=1e-9, err_msg=s)
-    print("libcosim vs mrsim jacobi, robotenis at 8 ms, max |diff| (t <= 0.3 s, t <= 1 s):", diffs)
+        # 3.7e-14 rad by 0.3 s, 1.3e-3 by 1 s (2026-12-14). Since the FMUs tick on their own
+        # clocks (a tick within 1e-6 T of libcosim's t takes libcosim's t), tau[1] differs by
+        # 4e-8 N.m at 0.25 s: the 1e-9 bound holds up to 0.2 s.
+        np.testing.assert_allclose(v[t <= 0.2], mr[s][idx][t <= 0.2], rtol=0, atol=1e-9, err_msg=s)
+    print("libcosim vs mrsim jacobi, robotenis at 8 ms, max |diff| (t <= 0.2, 0.3, 1 s):", diffs)
     # Over the whole second: the same trajectory to 1e-2 rad (measured 2.8e-3 on theta[3]).
     for j in J:
         s = "delta.theta" + j

@@ -18,8 +18,8 @@ pub(crate) const FATAL: Status = sys::fmi2Status_fmi2Fatal;
 /// Relative tolerance on the communication point (against the FMU's own time).
 pub const TIME_TOLERANCE: f64 = 1e-9;
 
-/// A tick of a periodic model lies in a step when it is earlier than the step's end by more
-/// than this fraction of the period: a master's float time (40000 steps of 0.001 s, or a
+/// A tick of a periodic model is due at a communication point t when it is at most this
+/// fraction of the period after t: a master's float time (40000 steps of 0.001 s, or a
 /// remainder step of 1e-15 s) reaches the tick instead of leaving a remainder tick.
 pub const TICK_TOLERANCE: f64 = 1e-6;
 
@@ -104,9 +104,9 @@ struct Ticks {
 }
 
 impl Ticks {
-    /// Is tick k earlier than `end` by more than the tolerance?
-    fn before(&self, k: u64, end: f64) -> bool {
-        self.clock.time(k) < end - TICK_TOLERANCE * self.clock.period()
+    /// Is tick k at or before `t`, within the tolerance?
+    fn due(&self, k: u64, t: f64) -> bool {
+        self.clock.time(k) <= t + TICK_TOLERANCE * self.clock.period()
     }
     /// Is `t` tick k, within the tolerance?
     fn at(&self, k: u64, t: f64) -> bool {
@@ -660,11 +660,12 @@ impl<M: Model> Instance<M> {
         }
     }
 
-    /// A periodic model over [t, t + h): every tick t_k in it executes, in order, with the
-    /// inputs set for this step (`Model::step(values, t_k, T)`). A step that is exactly one
-    /// period from a tick is today's single call with the master's t and h. A step that ends
-    /// between two ticks keeps the outputs of its last tick (as read before that tick's
-    /// update) until the next tick; a step with no tick in it changes nothing.
+    /// A periodic model from the communication point t: every tick t_k <= t not executed yet
+    /// runs now, in order, with the inputs set for this step (`Model::step(values, t_k, T)`),
+    /// i.e. each tick samples at the first communication point at or after it. A step of
+    /// exactly one period from a tick is the model's single call with the master's t and h.
+    /// Until the next tick is due the outputs are those of the last tick as read before its
+    /// update (a zero-order hold); at a point where a tick is due they are live.
     fn step_ticks(&mut self, mut ticks: Ticks, t: f64, h: f64) -> Result<(), crate::ModelError> {
         let end = t + h;
         if ticks.at(ticks.next, t) && ticks.at(ticks.next + 1, end) {
@@ -679,24 +680,26 @@ impl<M: Model> Instance<M> {
             self.noted_step = true;
             self.info(format!(
                 "fmi2DoStep: step size {} is not the period {} s of this periodic FMU; it samples \
-                 on its own clock t_k = t_start + k T: a step over [t, t + h) executes every tick \
-                 t_k in it with the inputs set for the step, and outputs are held between ticks \
-                 (logged once)",
+                 on its own clock t_k = t_start + k T: each tick runs at the first communication \
+                 point at or after it, with the inputs set there, and outputs are held between \
+                 ticks (logged once)",
                 g17(h),
                 g17(period)
             ));
         }
-        while ticks.before(ticks.next, end) {
+        // Ticks due at this communication point: every t_k <= t not executed yet (a tick that
+        // fell inside the previous step is sampled now, with the inputs set for this step).
+        let mut last = None;
+        while ticks.due(ticks.next, t) {
             let k = ticks.next;
             let Some(model) = self.model.as_mut() else {
                 break;
             };
-            if !ticks.before(k + 1, end) && !ticks.at(k + 1, end) {
-                // The step ends inside tick k's period: what is read until the next tick.
+            if !ticks.due(k + 1, t) {
+                // What a master reads until the next tick: the outputs of this sample, as read
+                // before its update (a zero-order hold of tick k).
                 model.outputs(&self.values)?;
-                self.held = Some(model.clone());
-            } else {
-                self.held = None;
+                last = Some(model.clone());
             }
             let t_k = if ticks.at(k, t) {
                 t
@@ -707,9 +710,11 @@ impl<M: Model> Instance<M> {
             ticks.next = k + 1;
             self.ticks = Some(ticks);
         }
-        if ticks.at(ticks.next, end) {
-            // The step reached the next tick: its outputs are live (feedthrough) again.
+        if ticks.due(ticks.next, end) {
+            // A tick is due at the end of the step: its sample is read live there.
             self.held = None;
+        } else if last.is_some() {
+            self.held = last;
         }
         Ok(())
     }

@@ -22,14 +22,17 @@
 //!   error in `step` or `outputs` moves the instance to state error (getters, fmi2SetFMUstate,
 //!   fmi2Reset, fmi2Terminate and fmi2FreeInstance stay legal).
 //! - Periodic FMUs accept any step size h > 0 and keep their own exact tick clock (tick k at
-//!   t_start + k T from the integer k, [`TickClock`]): fmi2DoStep over [t, t + h) executes every
-//!   tick in it, in order, with the inputs set for the step; a step that ends within
-//!   [`TICK_TOLERANCE`] of the period before a tick reaches that tick (no remainder tick). A
-//!   step shorter than the period with no tick in it changes nothing (outputs held); a step
-//!   that ends between ticks shows, until the next tick, the outputs of its last tick as they
-//!   were read before that tick's update. A step of exactly one period from a tick is the
-//!   model's single `step(t, h)` with the master's t and h, so a master on the FMU's grid sees
-//!   exactly the per-tick behaviour. Steps other than the period are logged once per instance.
+//!   t_start + k T from the integer k, [`TickClock`]). Each tick samples at the first
+//!   communication point at or after it: fmi2DoStep(t, h) first runs, in order, every tick
+//!   t_k <= t not yet run, with the inputs set for this step (within [`TICK_TOLERANCE`] of the
+//!   period, so a float time such as 40000 x 0.001 reaches its tick and leaves no remainder
+//!   tick). Until the next tick is due, outputs are those of the last tick as read before its
+//!   update (zero-order hold); at a point where a tick is due they are live (feedthrough).
+//!   A step shorter than the period with no tick due changes nothing; several ticks due at
+//!   one point (a step longer than the period) run one after the other with the same inputs.
+//!   A step of exactly one period from a tick is the model's single `step(t, h)` with the
+//!   master's t and h, so a master on the FMU's grid (mrsim) sees the per-tick behaviour
+//!   exactly. Steps other than the period are logged once per instance.
 //!   Every FMU rejects a communication point other than its current time ([`TIME_TOLERANCE`]).
 //!   The FMU's time after a step is `t + h` as given, never accumulated.
 #![warn(missing_docs)]

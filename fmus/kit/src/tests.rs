@@ -949,7 +949,11 @@ unsafe fn tick_steps(c: fmi2Component, t0: f64, h: f64, stop: f64) -> f64 {
     while t < stop {
         let step = h.min(stop - t);
         // SAFETY: a valid instance.
-        assert_eq!(unsafe { export::do_step::<Tick>(c, t, step, 0) }, OK, "step at t = {t}");
+        assert_eq!(
+            unsafe { export::do_step::<Tick>(c, t, step, 0) },
+            OK,
+            "step at t = {t}"
+        );
         t += step;
     }
     t
@@ -970,7 +974,11 @@ fn periodic_models_on_their_grid_step_once_per_tick() {
         // Each tick got the master's own t (the last one is 1199/120, bit for bit).
         assert_eq!(tick_read(c), [1200.0, 1200.0, 1199.0 / 120.0]);
         // On its grid the FMU logs nothing about step sizes.
-        assert!(logs("tick_grid").iter().all(|l| !l.contains("not the period")));
+        assert!(
+            logs("tick_grid")
+                .iter()
+                .all(|l| !l.contains("not the period"))
+        );
         export::free_instance::<Tick>(c);
     }
 }
@@ -978,32 +986,52 @@ fn periodic_models_on_their_grid_step_once_per_tick() {
 #[test]
 fn periodic_models_accept_any_step_and_keep_their_clock() {
     install_logger();
-    // (base step of a single-rate master, what it is like)
+    // (base step of a single-rate master, what it is like, ticks run by t = 1, last tick):
+    // each tick runs at the first communication point at or after it.
     let masters = [
-        (0.0005, "libcosim at 0.5 ms: several steps per tick"),
-        (0.008, "libcosim's 1/120 s quantised to 8 ms: 0 or 1 tick per step"),
-        (0.05, "6 ticks in one step"),
-        (1.0, "one step over the whole second"),
-        (1.0 / 120.0, "the period as a float sum: remainder step at the end"),
+        (
+            0.0005,
+            "libcosim at 0.5 ms: several steps per tick",
+            120,
+            119,
+        ),
+        (
+            0.008,
+            "libcosim's 1/120 s quantised to 8 ms: 0 or 1 tick per step",
+            120,
+            119,
+        ),
+        (0.05, "6 ticks due at each point", 115, 114),
+        (1.0, "one step over the whole second", 1, 0),
+        (
+            1.0 / 120.0,
+            "the period as a float sum: remainder step at the end",
+            120,
+            119,
+        ),
     ];
-    for (h, what) in masters {
+    for (h, what, ticks, last) in masters {
         // SAFETY: the generic entry points with valid arguments.
         unsafe {
             let c = tick_instance(c"tick_any", false);
             let t = tick_steps(c, 0.0, h, 1.0);
-            // Ticks 0..=119 are in [0, 1); tick 120 at t = 1 belongs to the next step.
             // A master whose t is within the tolerance of a tick passes its own t; otherwise
             // the tick runs at its exact time k/120.
             let [z, _, last_t] = tick_read(c);
-            assert_eq!(z, 120.0, "{what} (h = {h}, t = {t})");
-            assert!((last_t - 119.0 / 120.0).abs() < 1e-14, "{what}: last tick at {last_t}");
+            assert_eq!(z, ticks as f64, "{what} (h = {h}, t = {t})");
+            let want = f64::from(last) / 120.0;
+            assert!(
+                (last_t - want).abs() < 1e-14,
+                "{what}: last tick at {last_t}"
+            );
             if h == 0.0005 {
-                assert_eq!(last_t, 119.0 / 120.0, "{what}: off the master's grid");
+                assert_eq!(last_t, want, "{what}: off the master's grid");
             }
             export::free_instance::<Tick>(c);
         }
     }
-    // A float remainder step (1.1e-16 s after 120 float steps of 1/120 s) adds no tick.
+    // A float remainder step (1.1e-16 s after 120 float steps of 1/120 s) leaves no
+    // remainder tick: tick 120 runs there (it is due) and its sample holds until tick 121.
     // SAFETY: as above.
     unsafe {
         let c = tick_instance(c"tick_rem", false);
@@ -1040,17 +1068,26 @@ fn periodic_outputs_are_held_between_ticks() {
         let mut s: fmi2FMUstate = std::ptr::null_mut();
         assert_eq!(export::get_fmu_state::<Tick>(c, &mut s), OK);
         let mut size = 0usize;
-        assert_eq!(export::serialized_fmu_state_size::<Tick>(c, s, &mut size), OK);
+        assert_eq!(
+            export::serialized_fmu_state_size::<Tick>(c, s, &mut size),
+            OK
+        );
         let mut bytes = vec![0u8; size];
         assert_eq!(
             export::serialize_fmu_state::<Tick>(c, s, bytes.as_mut_ptr().cast(), size),
             OK
         );
         // No tick in (T/4, T/2): nothing changes.
-        assert_eq!(export::do_step::<Tick>(c, period / 4.0, period / 4.0, 0), OK);
+        assert_eq!(
+            export::do_step::<Tick>(c, period / 4.0, period / 4.0, 0),
+            OK
+        );
         assert_eq!(tick_read(c), AT_TICK_0);
         // Reaching tick 1: the outputs are live again, with the input set now.
-        assert_eq!(export::do_step::<Tick>(c, period / 2.0, period / 2.0, 0), OK);
+        assert_eq!(
+            export::do_step::<Tick>(c, period / 2.0, period / 2.0, 0),
+            OK
+        );
         assert_eq!(tick_read(c), [1.0, 6.0, 0.0]);
         assert_eq!(export::set_fmu_state::<Tick>(c, s), OK);
         assert_eq!(tick_read(c), AT_TICK_0);
@@ -1059,15 +1096,24 @@ fn periodic_outputs_are_held_between_ticks() {
             export::deserialize_fmu_state::<Tick>(c, bytes.as_ptr().cast(), size, &mut s2),
             OK
         );
-        assert_eq!(export::do_step::<Tick>(c, period / 4.0, period * 0.75, 0), OK);
+        assert_eq!(
+            export::do_step::<Tick>(c, period / 4.0, period * 0.75, 0),
+            OK
+        );
         assert_eq!(export::set_fmu_state::<Tick>(c, s2), OK);
         assert_eq!(tick_read(c), AT_TICK_0);
-        // The restored instance goes on from the held point: tick 1 executes at T, and at
-        // 1.5 T the outputs are those read at tick 1 (before its update), as a master's
-        // zero-order hold of the tick-1 read would show them.
-        assert_eq!(export::do_step::<Tick>(c, period / 4.0, period * 1.25, 0), OK);
+        // The restored instance goes on from the held point. At 1.5 T tick 1 is due: its
+        // sample is live (z = 1, y = 5 + 1); it runs in the next step, stamped with its exact
+        // time T, and at 2 T tick 2 is due.
+        assert_eq!(
+            export::do_step::<Tick>(c, period / 4.0, period * 1.25, 0),
+            OK
+        );
         assert_eq!(tick_read(c), [1.0, 6.0, 0.0]);
-        assert_eq!(export::do_step::<Tick>(c, period * 1.5, period / 2.0, 0), OK);
+        assert_eq!(
+            export::do_step::<Tick>(c, period * 1.5, period / 2.0, 0),
+            OK
+        );
         assert_eq!(tick_read(c), [2.0, 7.0, period]);
         // The step-size note was logged once, saying how the FMU samples.
         let notes: Vec<String> = logs("tick_held")
@@ -1075,7 +1121,11 @@ fn periodic_outputs_are_held_between_ticks() {
             .filter(|l| l.contains("is not the period"))
             .collect();
         assert_eq!(notes.len(), 1, "{notes:?}");
-        assert!(notes[0].contains("outputs are held between ticks"), "{}", notes[0]);
+        assert!(
+            notes[0].contains("first communication point at or after it"),
+            "{}",
+            notes[0]
+        );
         for st in [&mut s, &mut s2] {
             assert_eq!(export::free_fmu_state::<Tick>(c, st), OK);
         }
