@@ -65,7 +65,8 @@ pub use fmi_sys::fmi2 as sys;
 /// Check `M`'s table and generated XML; `export_fmi2!` runs this as a unit test in each FMU crate.
 pub fn check_model<M: Model>(model_identifier: &str) -> Result<(), String> {
     table::validate(&M::INFO, M::VARIABLES)?;
-    xml::model_description(model_identifier, &M::INFO, M::VARIABLES)?;
+    let description = xml::model_description(model_identifier, &M::INFO, M::VARIABLES)?;
+    xml::check_model_structure(&description, M::VARIABLES)?;
     xml::documentation_html(model_identifier, &M::INFO, M::VARIABLES)?;
     Ok(())
 }

@@ -1169,6 +1169,29 @@ fn generated_xml_says_what_the_table_says() {
     ] {
         assert!(x.contains(want), "missing {want}\nin\n{x}");
     }
+    // The model-structure check each FMU crate runs reads these back and catches a change.
+    assert_eq!(xml::check_model_structure(&x, Toy::VARIABLES), Ok(()));
+    for (from, to) in [
+        (
+            r#"<Unknown index="4" dependencies="1 2 3 8"/>"#,
+            r#"<Unknown index="4" dependencies="3"/>"#,
+        ),
+        (
+            r#"<Unknown index="5" dependencies="1 2 8"/>"#,
+            r#"<Unknown index="5"/>"#,
+        ),
+        (
+            r#"<Unknown index="4" dependencies="3"/>"#,
+            r#"<Unknown index="4"/>"#,
+        ),
+    ] {
+        let tampered = x.replacen(from, to, 1);
+        assert_ne!(tampered, x, "{from}");
+        assert!(
+            xml::check_model_structure(&tampered, Toy::VARIABLES).is_err(),
+            "{to}"
+        );
+    }
     assert!(!x.contains("xmlns:xsi"));
     assert_eq!(x.matches("<ScalarVariable ").count(), Toy::VARIABLES.len());
     // Units: only the used ones, each once.

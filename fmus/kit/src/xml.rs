@@ -303,6 +303,92 @@ fn is_initial_unknown(v: &Variable) -> bool {
     }
 }
 
+/// Reads `<ModelStructure>` back from the rendered XML and checks it against the table: every
+/// output is listed once in `<Outputs>` and, with `initial` approx or calculated, once in
+/// `<InitialUnknowns>`; an output that declares its dependencies has them in both, and in
+/// `<InitialUnknowns>` they are its inputs plus every parameter (FMI 2.0 §2.2.8).
+pub fn check_model_structure(xml: &str, vars: &[Variable]) -> Result<(), String> {
+    let section = |tag: &str| -> Result<Vec<(usize, Option<Vec<usize>>)>, String> {
+        let Some(start) = xml.find(&format!("<{tag}>")) else {
+            return Ok(Vec::new());
+        };
+        let end = xml[start..]
+            .find(&format!("</{tag}>"))
+            .ok_or_else(|| format!("<{tag}> is not closed"))?;
+        let attr = |line: &str, name: &str| {
+            line.split_once(&format!(r#" {name}=""#))
+                .and_then(|(_, rest)| rest.split_once('"'))
+                .map(|(v, _)| v.to_owned())
+        };
+        xml[start..start + end]
+            .lines()
+            .filter(|l| l.trim_start().starts_with("<Unknown "))
+            .map(|l| {
+                let index = attr(l, "index")
+                    .and_then(|i| i.parse().ok())
+                    .ok_or_else(|| format!("<{tag}>: bad Unknown {l}"))?;
+                let deps = attr(l, "dependencies")
+                    .map(|d| {
+                        d.split_whitespace()
+                            .map(|i| {
+                                i.parse()
+                                    .map_err(|_| format!("<{tag}>: bad dependency in {l}"))
+                            })
+                            .collect()
+                    })
+                    .transpose()?;
+                Ok((index, deps))
+            })
+            .collect()
+    };
+    let outputs = section("Outputs")?;
+    let initial = section("InitialUnknowns")?;
+    let parameters: Vec<usize> = vars
+        .iter()
+        .enumerate()
+        .filter(|(_, v)| v.causality == Causality::Parameter)
+        .map(|(i, _)| i + 1)
+        .collect();
+    for (i, v) in vars
+        .iter()
+        .enumerate()
+        .filter(|(_, v)| v.causality == Causality::Output)
+    {
+        let index = i + 1;
+        let declared = v.dependencies.map(|names| input_indices(vars, names));
+        let find = |list: &[(usize, Option<Vec<usize>>)]| {
+            let mut hits = list.iter().filter(|(j, _)| *j == index);
+            match (hits.next(), hits.next()) {
+                (Some((_, d)), None) => Ok(d.clone()),
+                _ => Err(format!(
+                    "output {} (index {index}) is not listed exactly once",
+                    v.name
+                )),
+            }
+        };
+        if find(&outputs)? != declared {
+            return Err(format!(
+                "<Outputs>: dependencies of {} differ from the table",
+                v.name
+            ));
+        }
+        if is_initial_unknown(v) {
+            let want = declared.map(|mut d| {
+                d.extend(&parameters);
+                d.sort_unstable();
+                d
+            });
+            if find(&initial)? != want {
+                return Err(format!(
+                    "<InitialUnknowns>: dependencies of {} must be its inputs and every parameter",
+                    v.name
+                ));
+            }
+        }
+    }
+    Ok(())
+}
+
 /// The GUID: a stable hash of the rendered table (any change to a variable changes it).
 pub fn guid(model_identifier: &str, info: &ModelInfo, vars: &[Variable]) -> Result<String, String> {
     render(model_identifier, info, vars).map(|x| guid_of(&x))
