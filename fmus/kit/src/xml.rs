@@ -308,7 +308,9 @@ fn is_initial_unknown(v: &Variable) -> bool {
 /// `<InitialUnknowns>`; an output that declares its dependencies has them in both, and in
 /// `<InitialUnknowns>` they are its inputs plus every parameter (FMI 2.0 §2.2.8).
 pub fn check_model_structure(xml: &str, vars: &[Variable]) -> Result<(), String> {
-    let section = |tag: &str| -> Result<Vec<(usize, Option<Vec<usize>>)>, String> {
+    // (1-based index, dependencies attribute if present) of each <Unknown> of a section.
+    type Unknowns = Vec<(usize, Option<Vec<usize>>)>;
+    let section = |tag: &str| -> Result<Unknowns, String> {
         let Some(start) = xml.find(&format!("<{tag}>")) else {
             return Ok(Vec::new());
         };
