@@ -13,9 +13,9 @@
 mod util;
 
 use std::path::{Path, PathBuf};
-use std::process::{Command, Output};
+use std::process::Command;
 
-use util::{Entry, write_zip};
+use util::{Entry, run_mrsim, stderr, write_zip};
 
 /// `tests/interop/cfmu`.
 fn cfmu_dir() -> PathBuf {
@@ -61,18 +61,6 @@ fn c_fmu(dir: &Path, model: &str) -> Option<PathBuf> {
     Some(fmu)
 }
 
-fn mrsim(dir: &Path, args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_mrsim"))
-        .args(args)
-        .current_dir(dir)
-        .output()
-        .expect("the mrsim binary runs")
-}
-
-fn stderr(o: &Output) -> String {
-    String::from_utf8_lossy(&o.stderr).into_owned()
-}
-
 /// The lines of `text` that start with `prefix`.
 fn lines<'a>(text: &'a str, prefix: &str) -> Vec<&'a str> {
     text.lines().filter(|l| l.starts_with(prefix)).collect()
@@ -113,7 +101,7 @@ fn stair_asking_to_terminate_ends_the_run_cleanly_at_9_s() {
     for extra in [&[][..], &["--algorithm", "jacobi"][..], &["--isolate"][..]] {
         let mut args = vec!["run", fmu, "--output-interval", "0.2", "--out", "out.csv"];
         args.extend(extra);
-        let o = mrsim(d.path(), &args);
+        let o = run_mrsim(d.path(), &args);
         let err = stderr(&o);
         assert_eq!(o.status.code(), Some(0), "{extra:?}: {err}");
         assert!(lines(&err, "mrsim: error:").is_empty(), "{err}");
@@ -140,7 +128,7 @@ fn stair_asking_to_terminate_ends_the_run_cleanly_at_9_s() {
     }
     // With the default output interval (10 s / 500): the Discard comes in the step from 8.98 s,
     // and the last row is again t = 9 s, counter = 10.
-    let o = mrsim(d.path(), &["run", fmu, "--out", "fine.csv"]);
+    let o = run_mrsim(d.path(), &["run", fmu, "--out", "fine.csv"]);
     assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
     let rows = counter_rows(&d.path().join("fine.csv"));
     assert_eq!(rows.len(), 451);
@@ -167,7 +155,7 @@ fn stair_discarding_without_terminating_is_a_failure_with_the_rows_before_it() {
             "out.csv",
         ];
         args.extend(extra);
-        let o = mrsim(d.path(), &args);
+        let o = run_mrsim(d.path(), &args);
         let err = stderr(&o);
         assert_eq!(o.status.code(), Some(1), "{extra:?}: {err}");
         let errors = lines(&err, "mrsim: error:");
@@ -280,7 +268,7 @@ fn strings_are_connected_set_and_recorded_per_rfc_4180() {
         args.push(&param);
         args.extend(["--signals", "a.y,b.u,b.y,a.u,*.length", "--out", "out.csv"]);
         args.extend(extra);
-        let o = mrsim(d.path(), &args);
+        let o = run_mrsim(d.path(), &args);
         let err = stderr(&o);
         assert_eq!(o.status.code(), Some(0), "{extra:?}: {err}");
         assert!(
@@ -310,7 +298,7 @@ fn strings_are_connected_set_and_recorded_per_rfc_4180() {
         }
     }
     // Without --signals: the numbers only, and one note naming the String outputs left out.
-    let o = mrsim(d.path(), &["run", ssd, "--out", "default.csv"]);
+    let o = run_mrsim(d.path(), &["run", ssd, "--out", "default.csv"]);
     let err = stderr(&o);
     assert_eq!(o.status.code(), Some(0), "{err}");
     let notes = lines(&err, "mrsim: info:");

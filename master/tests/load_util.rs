@@ -4,6 +4,7 @@
 
 use std::io::Write;
 use std::path::{Path, PathBuf};
+use std::process::{Command, Output};
 
 use zip::write::SimpleFileOptions;
 
@@ -164,4 +165,41 @@ pub fn osp_hint(value: &str) -> String {
     format!(
         r#"<ssd:Annotations><ssc:Annotation type="com.opensimulationplatform"><osp:StepSizeHint value="{value}"/></ssc:Annotation></ssd:Annotations>"#
     )
+}
+
+/// A packaged FMU (`cargo xtask fmus`): in $MRSIM_TEST_FMUS, $CARGO_TARGET_DIR/fmus or
+/// target/fmus, or a panic telling how to make it.
+pub fn packaged_fmu(name: &str) -> PathBuf {
+    let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("..");
+    let mut dirs: Vec<PathBuf> = Vec::new();
+    if let Some(d) = std::env::var_os("MRSIM_TEST_FMUS") {
+        dirs.push(d.into());
+    }
+    if let Some(t) = std::env::var_os("CARGO_TARGET_DIR") {
+        dirs.push(PathBuf::from(t).join("fmus"));
+    }
+    dirs.push(root.join("target/fmus"));
+    dirs.iter()
+        .map(|d| d.join(format!("{name}.fmu")))
+        .find(|p| p.is_file())
+        .unwrap_or_else(|| {
+            panic!(
+                "{name}.fmu not found in {dirs:?}: run `cargo xtask fmus` first \
+                 (or set MRSIM_TEST_FMUS to the folder holding it)"
+            )
+        })
+}
+
+/// Runs the mrsim binary in `dir` with `args`.
+pub fn run_mrsim(dir: &Path, args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_mrsim"))
+        .args(args)
+        .current_dir(dir)
+        .output()
+        .expect("the mrsim binary runs")
+}
+
+/// What a run printed on stderr.
+pub fn stderr(o: &Output) -> String {
+    String::from_utf8_lossy(&o.stderr).into_owned()
 }

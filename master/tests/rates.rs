@@ -8,37 +8,14 @@
 mod util;
 
 use std::path::{Path, PathBuf};
-use std::process::{Command, Output};
 
-use util::{fake_fmu, md, osp_hint, rate, var};
-
-/// A packaged FMU, or a panic telling how to make it.
-fn packaged(name: &str) -> PathBuf {
-    let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("..");
-    let mut dirs: Vec<PathBuf> = Vec::new();
-    if let Some(d) = std::env::var_os("MRSIM_TEST_FMUS") {
-        dirs.push(d.into());
-    }
-    if let Some(t) = std::env::var_os("CARGO_TARGET_DIR") {
-        dirs.push(PathBuf::from(t).join("fmus"));
-    }
-    dirs.push(root.join("target/fmus"));
-    dirs.iter()
-        .map(|d| d.join(format!("{name}.fmu")))
-        .find(|p| p.is_file())
-        .unwrap_or_else(|| {
-            panic!(
-                "{name}.fmu not found in {dirs:?}: run `cargo xtask fmus` first \
-                 (or set MRSIM_TEST_FMUS to the folder holding it)"
-            )
-        })
-}
+use util::{fake_fmu, md, osp_hint, packaged_fmu, rate, run_mrsim, var};
 
 /// A fresh folder with camera.fmu and `camera.ssd`: one component `camera` with these
 /// annotations and ParameterBindings.
 fn camera_system(annotations: &str, bindings: &str) -> (tempfile::TempDir, PathBuf) {
     let d = tempfile::tempdir().expect("tmp");
-    let fmu = packaged("camera");
+    let fmu = packaged_fmu("camera");
     let mut zip =
         zip::ZipArchive::new(std::fs::File::open(&fmu).expect("camera.fmu")).expect("zip");
     let mut md = String::new();
@@ -89,14 +66,6 @@ fn period_binding(seconds: &str) -> String {
     )
 }
 
-fn mrsim(dir: &Path, args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_mrsim"))
-        .args(args)
-        .current_dir(dir)
-        .output()
-        .expect("the mrsim binary runs")
-}
-
 fn text(b: &[u8]) -> String {
     String::from_utf8_lossy(b).into_owned()
 }
@@ -112,7 +81,7 @@ fn camera_line(info: &str) -> &str {
 fn info(dir: &Path, ssd: &Path, extra: &[&str]) -> String {
     let mut args = vec!["info", ssd.to_str().expect("utf-8")];
     args.extend(extra);
-    let o = mrsim(dir, &args);
+    let o = run_mrsim(dir, &args);
     assert!(o.status.success(), "{args:?}: {}", text(&o.stderr));
     text(&o.stdout)
 }
@@ -152,7 +121,7 @@ fn the_period_parameter_sets_the_scheduled_rate() {
     assert!(camera_line(&out).contains("period 1/125 s"), "{out}");
 
     // The run: rows every 8 ms, and the FMU's own frames 8 ms apart (t_capture = frame * T).
-    let o = mrsim(
+    let o = run_mrsim(
         d.path(),
         &[
             "run",
@@ -225,7 +194,7 @@ fn an_explicit_ssd_rate_must_agree_with_the_period_parameter() {
             if command == "run" {
                 args.extend(["--out", "out.csv"]);
             }
-            let o = mrsim(d.path(), &args);
+            let o = run_mrsim(d.path(), &args);
             let err = text(&o.stderr);
             assert_eq!(o.status.code(), Some(2), "{command}: {err}");
             let errors: Vec<&str> = err
@@ -276,7 +245,7 @@ fn a_period_parameter_that_is_not_a_positive_finite_period_is_bad_input() {
     ] {
         let param = format!("camera.period={value}");
         for command in ["run", "validate"] {
-            let o = mrsim(d.path(), &[command, file, "--param", &param]);
+            let o = run_mrsim(d.path(), &[command, file, "--param", &param]);
             let err = text(&o.stderr);
             assert_eq!(o.status.code(), Some(2), "{param}: {err}");
             let line = err
@@ -316,7 +285,7 @@ fn the_annotation_must_name_a_real_parameter() {
             "",
         );
         let fmu = fake_fmu(d.path(), "m.fmu", "m", &xml);
-        let o = mrsim(d.path(), &["validate", fmu.to_str().expect("utf-8")]);
+        let o = run_mrsim(d.path(), &["validate", fmu.to_str().expect("utf-8")]);
         let err = text(&o.stderr);
         assert_eq!(o.status.code(), Some(2), "{what}: {err}");
         assert!(
@@ -337,14 +306,14 @@ fn the_annotation_must_name_a_real_parameter() {
         "",
     );
     let fmu = fake_fmu(d.path(), "p.fmu", "m", &xml);
-    let o = mrsim(d.path(), &["validate", fmu.to_str().expect("utf-8")]);
+    let o = run_mrsim(d.path(), &["validate", fmu.to_str().expect("utf-8")]);
     let err = text(&o.stderr);
     assert_eq!(o.status.code(), Some(2), "{err}");
     assert!(
         err.contains("component `m`: parameter `period` = 0 s (its start value in p.fmu)"),
         "{err}"
     );
-    let o = mrsim(
+    let o = run_mrsim(
         d.path(),
         &[
             "validate",

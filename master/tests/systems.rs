@@ -6,31 +6,14 @@
 //! y(t + h) = u + (y(t) - u) exp(-h/T_c); parameters T_c, y0; input u; output y with no
 //! feedthrough.
 
-use std::path::{Path, PathBuf};
-use std::process::{Command, Output};
-use std::sync::atomic::{AtomicUsize, Ordering};
+#[path = "load_util.rs"]
+mod util;
 
-/// The packaged FMU, or a panic telling how to make it.
-fn first_order_fmu() -> PathBuf {
-    let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("..");
-    let mut dirs: Vec<PathBuf> = Vec::new();
-    if let Some(d) = std::env::var_os("MRSIM_TEST_FMUS") {
-        dirs.push(d.into());
-    }
-    if let Some(t) = std::env::var_os("CARGO_TARGET_DIR") {
-        dirs.push(PathBuf::from(t).join("fmus"));
-    }
-    dirs.push(root.join("target/fmus"));
-    dirs.iter()
-        .map(|d| d.join("first_order.fmu"))
-        .find(|p| p.is_file())
-        .unwrap_or_else(|| {
-            panic!(
-                "first_order.fmu not found in {dirs:?}: run `cargo xtask fmus` first \
-                 (or set MRSIM_TEST_FMUS to the folder holding it)"
-            )
-        })
-}
+use std::path::{Path, PathBuf};
+use std::process::Output;
+
+use std::sync::atomic::{AtomicUsize, Ordering};
+use util::{packaged_fmu, stderr};
 
 /// A fresh folder holding a copy of first_order.fmu.
 fn workdir(name: &str) -> PathBuf {
@@ -42,7 +25,7 @@ fn workdir(name: &str) -> PathBuf {
     ));
     let _ = std::fs::remove_dir_all(&dir);
     std::fs::create_dir_all(&dir).unwrap();
-    std::fs::copy(first_order_fmu(), dir.join("first_order.fmu")).unwrap();
+    std::fs::copy(packaged_fmu("first_order"), dir.join("first_order.fmu")).unwrap();
     dir
 }
 
@@ -116,22 +99,15 @@ fn ssd(components: &[C], connections: &[(&str, &str, &str, &str)], experiment: &
     s
 }
 
+/// `mrsim ARGS` in `dir` (argument order of these tests).
+fn mrsim(args: &[&str], dir: &Path) -> Output {
+    util::run_mrsim(dir, args)
+}
+
 fn write_ssd(dir: &Path, text: &str) -> PathBuf {
     let path = dir.join("system.ssd");
     std::fs::write(&path, text).unwrap();
     path
-}
-
-fn mrsim(args: &[&str], dir: &Path) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_mrsim"))
-        .args(args)
-        .current_dir(dir)
-        .output()
-        .expect("the mrsim binary runs")
-}
-
-fn stderr(o: &Output) -> String {
-    String::from_utf8_lossy(&o.stderr).into_owned()
 }
 
 /// A parsed results CSV: column names and rows.

@@ -251,12 +251,7 @@ fn render(model_identifier: &str, info: &ModelInfo, vars: &[Variable]) -> Result
         // parameters. An output's initial value depends on the inputs its `dependencies`
         // name and on every parameter (they all go into `Model::new`); an undeclared output
         // depends on every known, which an absent attribute says.
-        let parameters: Vec<usize> = vars
-            .iter()
-            .enumerate()
-            .filter(|(_, v)| v.causality == Causality::Parameter)
-            .map(|(i, _)| i + 1)
-            .collect();
+        let parameters = parameter_indices(vars);
         let _ = writeln!(w, "    <InitialUnknowns>");
         for (i, v) in initial_unknowns {
             let deps = match (v.causality, v.dependencies) {
@@ -286,6 +281,15 @@ fn input_indices(vars: &[Variable], names: &[&str]) -> Vec<usize> {
     idx.sort_unstable();
     idx.dedup();
     idx
+}
+
+/// The 1-based indices of the parameters: the knowns of initialisation mode besides inputs.
+fn parameter_indices(vars: &[Variable]) -> Vec<usize> {
+    vars.iter()
+        .enumerate()
+        .filter(|(_, v)| v.causality == Causality::Parameter)
+        .map(|(i, _)| i + 1)
+        .collect()
 }
 
 /// ` dependencies="1 2 3"` (empty list: no dependency).
@@ -345,12 +349,7 @@ pub fn check_model_structure(xml: &str, vars: &[Variable]) -> Result<(), String>
     };
     let outputs = section("Outputs")?;
     let initial = section("InitialUnknowns")?;
-    let parameters: Vec<usize> = vars
-        .iter()
-        .enumerate()
-        .filter(|(_, v)| v.causality == Causality::Parameter)
-        .map(|(i, _)| i + 1)
-        .collect();
+    let parameters = parameter_indices(vars);
     for (i, v) in vars
         .iter()
         .enumerate()
