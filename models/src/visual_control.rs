@@ -551,6 +551,14 @@ impl VisualController {
         &self.config
     }
 
+    /// Is this capture time that of the frame the estimator used last (within 1 ns)? Such a
+    /// frame again brings nothing new (see `Estimator::update`).
+    pub fn is_last_frame(&self, t_capture: f64) -> bool {
+        self.estimator
+            .last
+            .is_some_and(|(t, _)| (t - t_capture).abs() <= TIME_MATCH)
+    }
+
     /// Snapshot of the state between ticks (physics.md §6.2–§6.4); bounded size, no history.
     pub fn state(&self) -> VcState {
         VcState {

@@ -213,7 +213,7 @@ fn bad_parameters_fail_at_exit_initialization_mode() {
 }
 
 #[test]
-fn encoders_quantise_and_reject_wrong_steps() {
+fn encoders_quantise_and_sample_on_their_own_clock() {
     let imp = import("encoders");
     let (theta, dtheta) = (vr3(&imp, "theta"), vr3(&imp, "dtheta"));
     let (theta_m, dtheta_m) = (vr3(&imp, "theta_m"), vr3(&imp, "dtheta_m"));
@@ -244,9 +244,22 @@ fn encoders_quantise_and_reject_wrong_steps() {
         inst.do_step(t, 1.0 / 2000.0, true).unwrap();
     }
     assert!(quantised > 250, "quantisation changed the angles");
-    assert!(
-        inst.do_step(0.05, 1e-3, true).is_err(),
-        "step 1 ms != period 0.5 ms"
+    // A 1 ms step (not the period) is accepted: the FMU samples on its own 0.5 ms clock.
+    // At 0.051 s tick 102 is due, so the outputs are live: the inputs just set, quantised.
+    inst.do_step(0.05, 1e-3, true)
+        .expect("a step other than the period is accepted");
+    let th = [0.3, 0.4, 0.5];
+    inst.set_real(&theta, &th).unwrap();
+    let want = th.map(|x| (x / q).round() * q);
+    close(&get(&mut inst, &theta_m), &want, 0.0, "theta_m at 0.051 s");
+    // Between ticks (0.05125 s) the sample of tick 102 is held whatever the input does.
+    inst.do_step(0.051, 2.5e-4, true).unwrap();
+    inst.set_real(&theta, &[1.0, 1.0, 1.0]).unwrap();
+    close(
+        &get(&mut inst, &theta_m),
+        &want,
+        0.0,
+        "theta_m held at 0.05125 s",
     );
 
     let mut bad = imp.instantiate_cs("enc_bad", false, true).unwrap();

@@ -469,22 +469,25 @@ fn four_fmus_wired_reproduce_the_models_loop() {
 }
 
 #[test]
-fn periodic_fmus_reject_another_step_size() {
+fn periodic_fmus_accept_another_step_size_and_say_how_they_sample() {
     capture_logs();
     for name in ["camera", "visual_controller", "trajectory_planner"] {
-        let inst = format!("{name}_wrong_step");
+        let inst = format!("{name}_other_step");
         let mut f = Fmu::new(name, &inst);
         f.init().unwrap();
-        assert!(
-            f.inst.do_step(0.0, 1.0 / 100.0, true).is_err(),
-            "{name}: h = 1/100 s accepted"
-        );
+        // 1/100 s steps: each tick of 1/120 s samples at the first point at or after it.
+        for k in 0..3 {
+            let t = f64::from(k) / 100.0;
+            f.inst
+                .do_step(t, 1.0 / 100.0, true)
+                .unwrap_or_else(|e| panic!("{name}: h = 1/100 s at t = {t}: {e:?}"));
+        }
         let text: Vec<String> = logs(&inst).into_iter().map(|l| l.2).collect();
-        assert!(
-            text.iter().any(|l| l.contains("differs from the period")),
-            "{name}: {text:?}"
-        );
-        f.step(0.0, T);
+        let notes = text
+            .iter()
+            .filter(|l| l.contains("is not the period"))
+            .count();
+        assert_eq!(notes, 1, "{name}: logged once: {text:?}");
     }
 }
 

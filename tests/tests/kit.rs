@@ -309,7 +309,8 @@ fn strict_reader_accepts_every_variable_kind_and_a_periodic_model() {
         assert_eq!(sv.value_reference, v.vr);
     }
     let cs = md.co_simulation.as_ref().unwrap();
-    assert_eq!(cs.can_handle_variable_communication_step_size, Some(false));
+    // Periodic models accept any step (they sample on their own clock).
+    assert_eq!(cs.can_handle_variable_communication_step_size, Some(true));
     let de = md.default_experiment.as_ref().unwrap();
     assert_eq!(de.step_size, Some(1.0 / 120.0));
     let outs = &md.model_structure.outputs.unknowns;
@@ -323,4 +324,9 @@ fn strict_reader_accepts_every_variable_kind_and_a_periodic_model() {
         .map(|u| u.index)
         .collect();
     assert_eq!(init, [6, 7, 8, 9]);
+    // The importer reads the initial unknowns' dependencies: tau[1] on theta[1] (index 4)
+    // and on the parameters; R[1,2], declared on nothing, on every known (no attribute).
+    let deps = &md.model_structure.initial_unknowns.unknowns[0].dependencies;
+    assert!(deps.contains(&4) && deps.len() > 1, "{deps:?}");
+    assert!(md.model_structure.initial_unknowns.unknowns[2].dependencies.is_empty());
 }

@@ -331,6 +331,11 @@ impl Model for VisualControllerFmu {
     }
 
     fn outputs(&mut self, v: &Values) -> Result<(), ModelError> {
+        // The frame the last tick consumed, again (a Jacobi master reads right after
+        // fmi2DoStep, before it sets new inputs): those are still that tick's outputs.
+        if self.out.is_some() && v.boolean(VALID) && self.vc.is_last_frame(v.real(T_CAPTURE)) {
+            return Ok(());
+        }
         // The master's time k/R of this point exactly: n p/q is rounded once, as k/R is.
         match self.tick(v, self.clock.time(self.ticks)) {
             Ok((_, _, out)) => self.out = Some(out),
