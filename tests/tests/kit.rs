@@ -328,5 +328,9 @@ fn strict_reader_accepts_every_variable_kind_and_a_periodic_model() {
     // and on the parameters; R[1,2], declared on nothing, on every known (no attribute).
     let deps = &md.model_structure.initial_unknowns.unknowns[0].dependencies;
     assert!(deps.contains(&4) && deps.len() > 1, "{deps:?}");
-    assert!(md.model_structure.initial_unknowns.unknowns[2].dependencies.is_empty());
+    assert!(
+        md.model_structure.initial_unknowns.unknowns[2]
+            .dependencies
+            .is_empty()
+    );
 }
