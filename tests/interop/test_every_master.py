@@ -12,8 +12,8 @@ Bounds (derived in docs/compatibility.md, section "How results compare"):
   (each tick samples at the first communication point at or after it, at most one base step
   late). A master that exchanges as libcosim does delays every feedthrough link by one step,
   so the camera -> controller -> planner chain, resolved within one instant by mrsim, loses
-  about a frame per link: libcosim's camera-frame tracking error is compared with mrsim's
-  `--algorithm jacobi` (within 3 mm RMS), and mrsim's exact run is printed beside it.
+  up to a frame per link: libcosim's camera-frame tracking error is bounded by mrsim's
+  `--algorithm jacobi` run, and mrsim's exact run is printed beside it.
 """
 import json
 import shutil
@@ -130,11 +130,13 @@ def test_libcosim_runs_the_shipped_multirate_systems_and_tracks(fmu_dir, mrsim, 
           + ", ".join(f"{k} {v * 1e3:.2f}" for k, v in rms_of.items()))
     # mrsim's exact run: the few-mm lag of physics.md §6.6 (3.0 mm).
     assert rms_of["mrsim sample-hold"] < 3.5e-3
-    # libcosim exchanges as mrsim's jacobi does (every feedthrough link one step late), so
-    # the visual chain camera -> controller -> planner loses about one frame per link and
-    # both lag alike: measured 17.5 mm (libcosim) and 19.8 mm (jacobi). Bound: their RMS
-    # within 3 mm, and the ball is tracked (RMS below 25 mm, about an eighth of the image).
-    assert abs(rms_of["libcosim"] - rms_of["mrsim jacobi"]) <= 3e-3
+    # libcosim exchanges as mrsim's jacobi does: every feedthrough link is one of its steps
+    # late. mrsim's jacobi steps the visual FMUs by their period, so each link of the chain
+    # camera -> visual_controller -> planner costs a frame; libcosim steps every FMU by
+    # 0.5 ms and each tick samples at most 0.5 ms late, so at most the vc -> planner link
+    # costs a frame. Bound: libcosim lags no more than mrsim's jacobi (0.5 mm margin) and
+    # keeps the ball (RMS below 25 mm). Measured: 17.6 mm, jacobi 27.7 mm, exact run 3.0 mm.
+    assert rms_of["libcosim"] <= rms_of["mrsim jacobi"] + 0.5e-3
     assert rms_of["libcosim"] < 25e-3
 
 
