@@ -85,9 +85,8 @@ pub fn run(ctx: &Ctx) -> Result<()> {
         .args(["build", "--release", "--workspace", "--exclude", "xtask"])
         .current_dir(&ctx.root);
     exec(&mut build).context("building the workspace (release) failed")?;
-    // Built above with the whole workspace; a build of the FMU crates alone would resolve
-    // dependency features differently and recompile them.
-    fmus::package_all(ctx)?;
+    // The shipped FMU binaries come from their own builds (profile fmu, target/cross).
+    fmus::run(ctx)?;
 
     let mrsim = ctx
         .target()

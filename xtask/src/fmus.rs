@@ -1,25 +1,31 @@
-//! `cargo xtask fmus`: build every FMU crate and zip it into target/fmus/<name>.fmu.
+//! `cargo xtask fmus`: build every FMU crate for every platform and zip each into
+//! target/fmus/<name>.fmu.
 //!
 //! An FMU crate is a workspace member under fmus/ whose lib crate-type includes cdylib (the kit
-//! and fmus/support are plain rlibs, not FMUs); the cdylib's name is the modelIdentifier. Its .so
-//! exports `fmu_kit_model_description` and `fmu_kit_documentation_html`, so the XML always comes
-//! from the code that was just built.
+//! and fmus/support are plain rlibs, not FMUs); the cdylib's name is the modelIdentifier. Each
+//! .fmu holds one binary per platform of `cross::PLATFORMS` (binaries/linux64, binaries/win64,
+//! binaries/aarch64-linux) and one modelDescription.xml: the linux64 library exports
+//! `fmu_kit_model_description` and `fmu_kit_documentation_html`, so the XML always comes from
+//! the code that was just built, and the same code gives every platform the same GUID (the
+//! platform tests instantiate each binary with it).
 
 use std::ffi::{CStr, c_char};
 use std::fs;
 use std::io::Write;
 use std::path::{Path, PathBuf};
-use std::process::Command;
 
 use anyhow::{Context, Result, bail};
 use zip::write::SimpleFileOptions;
 use zip::{CompressionMethod, DateTime, ZipWriter};
 
-use crate::util::{exec, size};
+use crate::cross::{self, LINUX64, Need, PLATFORMS};
+use crate::util::size;
 use crate::{Ctx, ssp};
 
-/// Larger than this means something (debug info, a stray dependency) went wrong.
-const MAX_FMU_BYTES: u64 = 5 * 1024 * 1024;
+/// One platform binary must fit in this (issue 17: stripped, no debug info, size-conscious).
+pub const MAX_BINARY_BYTES: u64 = 1_000_000;
+/// One .fmu with all its binaries must fit in this.
+pub const MAX_FMU_BYTES: u64 = 1_500_000;
 
 /// An FMU crate: its package name and its modelIdentifier (the cdylib's name).
 pub struct FmuCrate {
@@ -27,18 +33,18 @@ pub struct FmuCrate {
     pub id: String,
 }
 
-/// Builds (release) and packages every FMU, then every system; returns the files written.
+/// Builds every FMU crate for every platform, packages them, then every system; returns the
+/// files written.
 pub fn run(ctx: &Ctx) -> Result<Vec<PathBuf>> {
-    let mut cmd = Command::new(&ctx.cargo);
-    cmd.args(["build", "--release"]).current_dir(&ctx.root);
-    for c in &fmu_crates(ctx)? {
-        cmd.args(["-p", &c.package]);
+    cross::require(Need::Build)?;
+    let crates = fmu_crates(ctx)?;
+    for p in PLATFORMS {
+        cross::build(ctx, p, &crates)?;
     }
-    exec(&mut cmd).context("building the FMU crates failed")?;
     package_all(ctx)
 }
 
-/// Packages the FMU crates already built in target/release, then every system.
+/// Packages the FMU crates already built in target/cross, then every system.
 pub fn package_all(ctx: &Ctx) -> Result<Vec<PathBuf>> {
     let crates = fmu_crates(ctx)?;
     let out_dir = ctx.fmu_dir();
@@ -47,11 +53,14 @@ pub fn package_all(ctx: &Ctx) -> Result<Vec<PathBuf>> {
     // One broken FMU must not hold back the others: package all, then report every failure.
     let mut written = Vec::new();
     let mut failures = Vec::new();
+    let mut rows = Vec::new();
     for c in &crates {
-        let so = ctx.target().join("release").join(format!("lib{}.so", c.id));
         let fmu = out_dir.join(format!("{}.fmu", c.id));
-        match package(&c.id, &so, &fmu) {
-            Ok(()) => written.push(fmu),
+        match package(ctx, &c.id, &fmu) {
+            Ok(sizes) => {
+                written.push(fmu);
+                rows.push((c.id.as_str(), sizes));
+            }
             Err(err) => {
                 // A stale copy from an earlier run would be tested as if it were current.
                 let _ = fs::remove_file(&fmu);
@@ -64,6 +73,7 @@ pub fn package_all(ctx: &Ctx) -> Result<Vec<PathBuf>> {
         written.extend(ssp::run(ctx, &ids)?);
     }
 
+    print_sizes(&rows);
     for file in &written {
         let bytes = fs::metadata(file)
             .with_context(|| format!("cannot stat {}", ctx.show(file)))?
@@ -71,8 +81,9 @@ pub fn package_all(ctx: &Ctx) -> Result<Vec<PathBuf>> {
         println!("{:>10}  {}", size(bytes), ctx.show(file));
         if file.extension().is_some_and(|e| e == "fmu") && bytes > MAX_FMU_BYTES {
             failures.push(format!(
-                "{} is over the {} limit for one FMU",
+                "{} is {}, over the {} limit for one FMU with all its binaries",
                 ctx.show(file),
+                size(bytes),
                 size(MAX_FMU_BYTES)
             ));
         }
@@ -81,6 +92,25 @@ pub fn package_all(ctx: &Ctx) -> Result<Vec<PathBuf>> {
         bail!("{}", failures.join("\n"));
     }
     Ok(written)
+}
+
+/// The sizes of one FMU: each platform binary (in `PLATFORMS` order), then the .fmu.
+type Sizes = (Vec<u64>, u64);
+
+/// The per-FMU table (README, "Platforms"), in bytes as util::size shows them.
+fn print_sizes(rows: &[(&str, Sizes)]) {
+    let mut head = format!("{:<22}", "FMU");
+    for p in PLATFORMS {
+        head.push_str(&format!("{:>15}", p.folder));
+    }
+    println!("{head}{:>12}", ".fmu");
+    for (id, (binaries, fmu)) in rows {
+        let mut line = format!("{id:<22}");
+        for b in binaries {
+            line.push_str(&format!("{:>15}", size(*b)));
+        }
+        println!("{line}{:>12}", size(*fmu));
+    }
 }
 
 /// The workspace members under fmus/ with a cdylib lib target, sorted by name.
@@ -106,25 +136,48 @@ pub fn fmu_crates(ctx: &Ctx) -> Result<Vec<FmuCrate>> {
     Ok(crates)
 }
 
-/// Writes `fmu` from the built `so`: modelDescription.xml, the binary, the documentation.
-fn package(id: &str, so: &Path, fmu: &Path) -> Result<()> {
-    let binary = fs::read(so).with_context(|| format!("cannot read {}", so.display()))?;
-    let (xml, html) = exported_texts(so)?;
+/// Writes `fmu` from the built binaries: modelDescription.xml, one binary per platform, the
+/// documentation. Every binary must exist and fit in MAX_BINARY_BYTES.
+fn package(ctx: &Ctx, id: &str, fmu: &Path) -> Result<Sizes> {
+    let mut entries = Vec::new();
+    let mut sizes = Vec::new();
+    for p in PLATFORMS {
+        let lib = p.built(ctx, id);
+        let binary = fs::read(&lib).with_context(|| {
+            format!(
+                "{}: no binary: cannot read {} (step: cross build)",
+                p.folder,
+                ctx.show(&lib)
+            )
+        })?;
+        let bytes = binary.len() as u64;
+        if bytes > MAX_BINARY_BYTES {
+            bail!(
+                "{}: {} is {}, over the {} limit for one platform binary",
+                p.folder,
+                ctx.show(&lib),
+                size(bytes),
+                size(MAX_BINARY_BYTES)
+            );
+        }
+        sizes.push(bytes);
+        entries.push((p.fmu_entry(id), binary));
+    }
+    let so = LINUX64.built(ctx, id);
+    let (xml, html) = exported_texts(&so)?;
     if !xml.contains(&format!("modelIdentifier=\"{id}\"")) {
         bail!(
             "modelDescription.xml from {} does not declare modelIdentifier=\"{id}\"",
             so.display()
         );
     }
-    write_zip(
-        fmu,
-        vec![
-            (format!("binaries/linux64/{id}.so"), binary),
-            ("documentation/index.html".into(), html.into_bytes()),
-            ("modelDescription.xml".into(), xml.into_bytes()),
-        ],
-        CompressionMethod::Deflated,
-    )
+    entries.push(("documentation/index.html".into(), html.into_bytes()));
+    entries.push(("modelDescription.xml".into(), xml.into_bytes()));
+    write_zip(fmu, entries, CompressionMethod::Deflated)?;
+    let packed = fs::metadata(fmu)
+        .with_context(|| format!("cannot stat {}", fmu.display()))?
+        .len();
+    Ok((sizes, packed))
 }
 
 /// Calls the two text exports of the packaging contract.
@@ -194,7 +247,11 @@ pub fn write_zip(
         match bytes {
             None => zip.add_directory(name, base.unix_permissions(0o755))?,
             Some(bytes) => {
-                let mode = if name.ends_with(".so") { 0o755 } else { 0o644 };
+                let mode = if name.ends_with(".so") || name.ends_with(".dll") {
+                    0o755
+                } else {
+                    0o644
+                };
                 let method = if name.ends_with(".fmu") {
                     CompressionMethod::Stored
                 } else {

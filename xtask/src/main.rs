@@ -3,6 +3,7 @@
 //! One module per task; this file only parses the command line and dispatches.
 
 mod bench;
+mod cross;
 mod demo;
 mod fmus;
 mod meta;
@@ -21,12 +22,14 @@ const USAGE: &str = "\
 usage: cargo xtask <task>
 
 tasks:
-  fmus   check the set-up, build every FMU crate (release), package target/fmus/<name>.fmu
-         and target/fmus/<system>.ssp for each fmus/systems/*.ssd
-  test   fmus, then `cargo test --workspace`, then the Python interop tests (pytest in .venv)
-  demo   build everything (release) and run the demo
-  bench  [--quick] time mrsim against FMPy and libcosim (release); target/bench/results.json
-  help   print this message
+  fmus       check the set-up, build every FMU crate for linux64, win64 and aarch64-linux
+             (profile fmu, in target/cross), package target/fmus/<name>.fmu and
+             target/fmus/<system>.ssp for each fmus/systems/*.ssd
+  test       fmus, then `cargo test --workspace`, then the Python interop tests (pytest in
+             .venv)
+  demo       build everything (release) and run the demo
+  bench      [--quick] time mrsim against FMPy and libcosim (release); target/bench/results.json
+  help       print this message
 
 exit codes: 0 done, 1 a step failed, 2 the machine lacks something (the message says what)";
 

@@ -132,6 +132,28 @@ fn install(package: &str, what: &str, elsewhere: &str) -> Result<()> {
     exec(Command::new("apt-get").args(["install", "-y", package]))
 }
 
+/// Installs several Debian packages in one apt-get run when root on Debian/Ubuntu (the cross
+/// toolchain: about 3 GB, a few minutes), otherwise says which and exits 2.
+pub fn install_packages(packages: &[&str], what: &str) -> Result<()> {
+    let list = packages.join(" ");
+    if !is_root_on_debian() {
+        bail!(SetupError(format!(
+            "{what}: missing. On Debian 12 run `{}`; elsewhere install the same tools \
+             (Debian's packages {list})",
+            apt(&format!("--no-install-recommends {list}"))
+        )));
+    }
+    println!("setup: {what}: missing; installing {list} with apt-get");
+    exec(Command::new("apt-get").arg("update"))?;
+    exec(
+        Command::new("apt-get")
+            .args(["install", "-y", "--no-install-recommends"])
+            .args(packages)
+            .env("DEBIAN_FRONTEND", "noninteractive"),
+    )
+    .with_context(|| format!("installing {list} for {what} failed"))
+}
+
 /// The repo's .venv with tests/interop/requirements.txt installed; returns its python.
 pub fn venv(ctx: &Ctx) -> Result<PathBuf> {
     let venv = ctx.root.join(".venv");
