@@ -5,7 +5,8 @@
 //! have no other targets here) builds std from source for the target (`-Zbuild-std`, allowed
 //! by RUSTC_BOOTSTRAP=1) with the `fmu` profile, linked by the target's gcc: gcc,
 //! x86_64-w64-mingw32-gcc, aarch64-linux-gnu-gcc. The builds go to target/cross, apart from
-//! the workspace's own target/{debug,release}, which rustup's cargo keeps using.
+//! the workspace's own target/{debug,release}, which rustup's cargo keeps using: one target
+//! dir per platform, target/cross/<folder>.
 //!
 //! The Linux binaries also link xtask/cross/glibc_compat.c, so they need nothing newer than
 //! glibc 2.31 although this machine has 2.36.
@@ -21,7 +22,7 @@ use crate::{Ctx, SetupError, fmus::FmuCrate, setup};
 
 /// One platform of the shipped .fmu files.
 pub struct Platform {
-    /// The folder under binaries/ (FMI 2.0.5 §2.1.13; docs/platforms.md for aarch64-linux).
+    /// The folder under binaries/ (FMI 2.0.5 §2.4; docs/platforms.md for aarch64-linux).
     pub folder: &'static str,
     /// The Rust target triple.
     pub triple: &'static str,
@@ -84,7 +85,7 @@ impl Platform {
 
     /// Where the cross build leaves the library of `id`.
     pub fn built(&self, ctx: &Ctx, id: &str) -> PathBuf {
-        cross_dir(ctx)
+        self.target_dir(ctx)
             .join(self.triple)
             .join(PROFILE)
             .join(self.library(id))
@@ -95,11 +96,14 @@ impl Platform {
         let upper = self.triple.to_uppercase().replace('-', "_");
         (upper, self.triple.replace('-', "_"))
     }
-}
 
-/// target/cross: Debian's cargo builds here, never in target/{debug,release}.
-pub fn cross_dir(ctx: &Ctx) -> PathBuf {
-    ctx.target().join("cross")
+    /// target/cross/<folder>: Debian's cargo builds here, never in target/{debug,release}.
+    /// One target dir per platform: the linux64 link flags (RUSTFLAGS for the host's own
+    /// triple) also reach the host's build scripts and proc macros, so in a shared dir each
+    /// platform's build would invalidate the others' and rebuild std and every crate.
+    pub fn target_dir(&self, ctx: &Ctx) -> PathBuf {
+        ctx.target().join("cross").join(self.folder)
+    }
 }
 
 /// What a task needs from the machine beyond setup::check.
@@ -278,7 +282,7 @@ fn rust_src() -> PathBuf {
 /// Builds every FMU crate for `p` into target/cross/<triple>/fmu; errors name the platform.
 pub fn build(ctx: &Ctx, p: &Platform, crates: &[FmuCrate]) -> Result<()> {
     let step = |what: &str| format!("{}: {what}", p.folder);
-    let dir = cross_dir(ctx);
+    let dir = p.target_dir(ctx);
     fs::create_dir_all(&dir).with_context(|| step(&format!("cannot create {}", ctx.show(&dir))))?;
     let (upper, lower) = p.env();
     let mut cmd = Command::new(CARGO);
@@ -353,10 +357,10 @@ pub fn build(ctx: &Ctx, p: &Platform, crates: &[FmuCrate]) -> Result<()> {
     Ok(())
 }
 
-/// Compiles xtask/cross/glibc_compat.c for `p` into target/cross/glibc_compat-<triple>.o.
+/// Compiles xtask/cross/glibc_compat.c for `p` into target/cross/<folder>/glibc_compat.o.
 fn glibc_compat(ctx: &Ctx, p: &Platform) -> Result<PathBuf> {
     let src = ctx.root.join("xtask/cross/glibc_compat.c");
-    let obj = cross_dir(ctx).join(format!("glibc_compat-{}.o", p.triple));
+    let obj = p.target_dir(ctx).join("glibc_compat.o");
     // Rebuilt only when the source is newer: the object's path is in RUSTFLAGS, its mtime not,
     // so an unchanged object never makes cargo rebuild anything.
     if is_newer(&obj, &src) {

@@ -7,6 +7,7 @@ mod cross;
 mod demo;
 mod fmus;
 mod meta;
+mod platforms;
 mod setup;
 mod ssp;
 mod test;
@@ -26,7 +27,9 @@ tasks:
              (profile fmu, in target/cross), package target/fmus/<name>.fmu and
              target/fmus/<system>.ssp for each fmus/systems/*.ssd
   test       fmus, then `cargo test --workspace`, then the Python interop tests (pytest in
-             .venv)
+             .venv), then the platform tests (binary checks, win64 under wine64, aarch64-linux
+             under qemu-aarch64)
+  platforms  fmus, then the platform tests alone
   demo       build everything (release) and run the demo
   bench      [--quick] time mrsim against FMPy and libcosim (release); target/bench/results.json
   help       print this message
@@ -107,6 +110,13 @@ fn dispatch(args: &[String]) -> Result<()> {
             fmus::run(&ctx).map(drop)
         }
         "test" => test::run(&Ctx::new()?),
+        "platforms" => {
+            let ctx = Ctx::new()?;
+            setup::check()?;
+            cross::require(cross::Need::Test)?;
+            fmus::run(&ctx)?;
+            platforms::run(&ctx, &setup::venv(&ctx)?)
+        }
         "demo" => demo::run(&Ctx::new()?),
         "bench" => bench::run(&Ctx::new()?, args.get(1).is_some()),
         other => anyhow::bail!(SetupError(format!("unknown task `{other}`\n\n{USAGE}"))),

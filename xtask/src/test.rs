@@ -1,6 +1,7 @@
 //! `cargo xtask test`: everything CI runs, in order, with the time each phase took.
 //!
-//! The FMUs are packaged first because the Rust integration tests and pytest load them.
+//! The FMUs are packaged first because the Rust integration tests and pytest load them; the
+//! platform tests come last, as they need the FMI headers of the venv's fmpy.
 
 use std::path::PathBuf;
 use std::process::Command;
@@ -8,8 +9,9 @@ use std::time::{Duration, Instant};
 
 use anyhow::{Context, Result};
 
+use crate::cross::{self, Need};
 use crate::util::exec;
-use crate::{Ctx, fmus, setup};
+use crate::{Ctx, fmus, platforms, setup};
 
 pub fn run(ctx: &Ctx) -> Result<()> {
     let mut python = PathBuf::new();
@@ -22,6 +24,7 @@ pub fn run(ctx: &Ctx) -> Result<()> {
     };
     let result = (|| {
         phase("setup", &mut setup::check)?;
+        phase("cross toolchain", &mut || cross::require(Need::Test))?;
         phase("fmus", &mut || build(ctx))?;
         phase("cargo test", &mut || {
             exec(with_env(
@@ -35,7 +38,8 @@ pub fn run(ctx: &Ctx) -> Result<()> {
                 ctx,
                 Command::new(&python).args(["-m", "pytest", "tests/interop", "-q"]),
             ))
-        })
+        })?;
+        phase("platforms", &mut || platforms::run(ctx, &python))
     })();
     let total: Duration = phases.iter().map(|(_, d)| *d).sum();
     let times: Vec<String> = phases
