@@ -22,7 +22,7 @@ use crate::{Ctx, SetupError, fmus::FmuCrate, setup};
 
 /// One platform of the shipped .fmu files.
 pub struct Platform {
-    /// The folder under binaries/ (FMI 2.0.5 §2.4; docs/platforms.md for aarch64-linux).
+    /// The folder under binaries/ (FMI 2.0.5, FMU distribution; docs/platforms.md).
     pub folder: &'static str,
     /// The Rust target triple.
     pub triple: &'static str,

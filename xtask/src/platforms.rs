@@ -632,13 +632,14 @@ fn run_driver(
     if p.windows {
         // End the wineserver (and every process of this prefix) the run started.
         let prefix = ctx.target().join("platforms").join("wineprefix");
-        let _ = Command::new(WINESERVER)
-            .arg("-k")
-            .env("WINEPREFIX", &prefix)
-            .stdin(Stdio::null())
-            .stdout(Stdio::null())
-            .stderr(Stdio::null())
-            .status();
+        let kill_log = pdir.join("wineserver.log");
+        let _ = run_limited(
+            Command::new(WINESERVER)
+                .arg("-k")
+                .env("WINEPREFIX", &prefix),
+            &kill_log,
+            Duration::from_secs(30),
+        );
     }
     let tail = || {
         let text = fs::read_to_string(&log).unwrap_or_default();
