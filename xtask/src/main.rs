@@ -3,9 +3,11 @@
 //! One module per task; this file only parses the command line and dispatches.
 
 mod bench;
+mod cross;
 mod demo;
 mod fmus;
 mod meta;
+mod platforms;
 mod setup;
 mod ssp;
 mod test;
@@ -21,12 +23,16 @@ const USAGE: &str = "\
 usage: cargo xtask <task>
 
 tasks:
-  fmus   check the set-up, build every FMU crate (release), package target/fmus/<name>.fmu
-         and target/fmus/<system>.ssp for each fmus/systems/*.ssd
-  test   fmus, then `cargo test --workspace`, then the Python interop tests (pytest in .venv)
-  demo   build everything (release) and run the demo
-  bench  [--quick] time mrsim against FMPy and libcosim (release); target/bench/results.json
-  help   print this message
+  fmus       check the set-up, build every FMU crate for linux64, win64 and aarch64-linux
+             (profile fmu, in target/cross), package target/fmus/<name>.fmu and
+             target/fmus/<system>.ssp for each fmus/systems/*.ssd
+  test       fmus, then `cargo test --workspace`, then the Python interop tests (pytest in
+             .venv), then the platform tests (binary checks, win64 under wine64, aarch64-linux
+             under qemu-aarch64)
+  platforms  fmus, then the platform tests alone
+  demo       build everything (release) and run the demo
+  bench      [--quick] time mrsim against FMPy and libcosim (release); target/bench/results.json
+  help       print this message
 
 exit codes: 0 done, 1 a step failed, 2 the machine lacks something (the message says what)";
 
@@ -104,6 +110,13 @@ fn dispatch(args: &[String]) -> Result<()> {
             fmus::run(&ctx).map(drop)
         }
         "test" => test::run(&Ctx::new()?),
+        "platforms" => {
+            let ctx = Ctx::new()?;
+            setup::check()?;
+            cross::require(cross::Need::Test)?;
+            fmus::run(&ctx)?;
+            platforms::run(&ctx, &setup::venv(&ctx)?)
+        }
         "demo" => demo::run(&Ctx::new()?),
         "bench" => bench::run(&Ctx::new()?, args.get(1).is_some()),
         other => anyhow::bail!(SetupError(format!("unknown task `{other}`\n\n{USAGE}"))),
