@@ -88,6 +88,20 @@ def read_mrsim_csv(path):
     return {h: data[:, i] for i, h in enumerate(header)}
 
 
+def run_libcosim(ssp, stop, signals, out: Path, timeout=300):
+    """Runs `ssp` in libcosim in a subprocess (libcosim_run.py: a libcosim crash fails one
+    test, and its log is captured); returns (the recorded samples, the log)."""
+    import json
+    import sys
+
+    runner = Path(__file__).with_name("libcosim_run.py")
+    run = subprocess.run([sys.executable, str(runner), str(out), str(ssp), repr(stop), *signals],
+                         capture_output=True, text=True, timeout=timeout)
+    log = run.stdout + run.stderr
+    assert run.returncode == 0, f"libcosim_run exited {run.returncode}:\n{log[-3000:]}"
+    return json.loads(Path(out).read_text()), log
+
+
 def run_mrsim(mrsim, file, out, *args):
     run = subprocess.run([str(mrsim), "run", str(file), "--out", str(out), *map(str, args)],
                          capture_output=True, text=True, timeout=120)

@@ -15,7 +15,6 @@ Bounds (derived in docs/compatibility.md, section "How results compare"):
   up to a frame per link: libcosim's camera-frame tracking error is bounded by mrsim's
   `--algorithm jacobi` run, and mrsim's exact run is printed beside it.
 """
-import json
 import shutil
 import subprocess
 import sys
@@ -25,9 +24,8 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from interop_util import copy_fmus, read_ssd, run_mrsim, write_ssd, zip_ssp
+from interop_util import copy_fmus, read_ssd, run_libcosim, run_mrsim, write_ssd, zip_ssp
 
-RUNNER = Path(__file__).with_name("libcosim_run.py")
 J = ["[1]", "[2]", "[3]"]
 TRACK = ["delta.P" + j for j in J] + ["ball.p" + j for j in J]
 # physics.md §6.3: the ball's desired camera-frame position, the camera pose on the platform.
@@ -37,12 +35,7 @@ CAMERA_OFFSET = np.array([0.0, 0.0, -0.05])
 
 
 def libcosim(ssp, stop, signals, tmp_path, tag):
-    out = tmp_path / f"{tag}-libcosim.json"
-    run = subprocess.run([sys.executable, str(RUNNER), str(out), str(ssp), repr(stop), *signals],
-                         capture_output=True, text=True, timeout=300)
-    log = run.stdout + run.stderr
-    assert run.returncode == 0, f"libcosim_run exited {run.returncode}:\n{log[-3000:]}"
-    return json.loads(out.read_text()), log
+    return run_libcosim(ssp, stop, signals, tmp_path / f"{tag}-libcosim.json")
 
 
 def error_lines(log):

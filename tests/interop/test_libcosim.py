@@ -17,29 +17,19 @@ Measured facts (fmi-notes.md §4 has the parser/algorithm references):
   libcosim's step sizes: it passes h = t_(k+1) - t_k computed in doubles from integer-ns time
   points, which alternates 1 ulp around 0.0005 (0.0004999999999999996 at t = 4 ms).
 """
-import json
-import re
-import subprocess
-import sys
 from fractions import Fraction as F
 from pathlib import Path
 
 import numpy as np
 
-from interop_util import (copy_fmus, jacobi_fmpy, libcosim_clock, read_ssd, run_mrsim, write_ssd,
+from interop_util import (copy_fmus, jacobi_fmpy, libcosim_clock, read_ssd, run_libcosim, run_mrsim, write_ssd,
                           zip_ssp)
 
-RUNNER = Path(__file__).with_name("libcosim_run.py")
 J = ["[1]", "[2]", "[3]"]
 
 
 def libcosim(ssp, stop, signals, tmp_path):
-    out = tmp_path / f"{Path(ssp).stem}-libcosim.json"
-    run = subprocess.run([sys.executable, str(RUNNER), str(out), str(ssp), repr(stop), *signals],
-                         capture_output=True, text=True, timeout=120)
-    log = run.stdout + run.stderr
-    assert run.returncode == 0, f"libcosim_run exited {run.returncode}:\n{log[-3000:]}"
-    return json.loads(out.read_text()), log
+    return run_libcosim(ssp, stop, signals, tmp_path / f"{Path(ssp).stem}-libcosim.json")
 
 
 def _first_order_pair(fmu_dir, tmp_path, name, hint_a, hint_b, base):
