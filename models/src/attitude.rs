@@ -24,11 +24,16 @@ pub enum AttitudeError {
     Input(#[from] crate::rigid_body::RigidBodyError),
 }
 
-/// Proportional and derivative gains k_P (N·m/rad), k_D (N·m·s/rad) (physics.md §4.5).
+/// Proportional and derivative gains (physics.md §4.5, §11).
+///
+/// Scalar (the default, [`PdGains::new`]): `K_P = k_P 𝟙` (N·m/rad), `K_D = k_D 𝟙` (N·m·s/rad).
+/// Inertia-scaled ([`PdGains::inertia_scaled`]): `K_P = k_P I`, `K_D = k_D I` with k_P in s⁻²
+/// and k_D in s⁻¹, the form in which the Riccati gains of §11 are optimal for any I.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct PdGains {
     k_p: f64,
     k_d: f64,
+    inertia_scaled: bool,
 }
 
 impl PdGains {
@@ -39,7 +44,25 @@ impl PdGains {
                 return Err(AttitudeError::InvalidGain { name, value });
             }
         }
-        Ok(Self { k_p, k_d })
+        Ok(Self {
+            k_p,
+            k_d,
+            inertia_scaled: false,
+        })
+    }
+
+    /// Inertia-scaled gains `K_P = k_P I`, `K_D = k_D I` (physics.md §11, E65), e.g. from
+    /// [`crate::optimal_gains::discounted_gains`]. Validates k_P, k_D ≥ 0 and finite.
+    pub fn inertia_scaled(k_p: f64, k_d: f64) -> Result<Self, AttitudeError> {
+        Ok(Self {
+            inertia_scaled: true,
+            ..Self::new(k_p, k_d)?
+        })
+    }
+
+    /// Whether the gains multiply the inertia (`K = k I`) rather than the identity.
+    pub fn is_inertia_scaled(&self) -> bool {
+        self.inertia_scaled
     }
 
     /// k_P.
@@ -125,6 +148,20 @@ impl GeometricController {
         self.feed_forward
     }
 
+    /// `−K_P e_R − K_D e_ω`, with K = k 𝟙 or, for inertia-scaled gains, K = k I (§4.5, §11).
+    fn pd_torque(
+        &self,
+        attitude_error: &Vector3<f64>,
+        velocity_error: &Vector3<f64>,
+    ) -> Vector3<f64> {
+        let scalar = -attitude_error * self.gains.k_p - velocity_error * self.gains.k_d;
+        if self.gains.inertia_scaled {
+            self.model.inertia().matrix() * scalar
+        } else {
+            scalar
+        }
+    }
+
     /// PD regulation to R_d, \[S1\] E65 (physics.md §4.5):
     /// `τ = −k_P vee(log(R_dᵀR)) − k_D ω − τ_s(R)`. Inputs are not checked (see [`Self::checked_regulate`]).
     pub fn regulate(
@@ -134,9 +171,8 @@ impl GeometricController {
         desired: &Matrix3<f64>,
     ) -> ControlOutput {
         let attitude_error = log(&(desired.transpose() * attitude));
-        let torque = -attitude_error * self.gains.k_p
-            - angular_velocity * self.gains.k_d
-            - self.model.spring_torque(attitude);
+        let torque =
+            self.pd_torque(&attitude_error, angular_velocity) - self.model.spring_torque(attitude);
         ControlOutput {
             torque,
             attitude_error,
@@ -169,8 +205,7 @@ impl GeometricController {
             FeedForward::E67Literal => inertia.connection(angular_velocity, &omega_r),
             FeedForward::None => Vector3::zeros(),
         };
-        let torque = -attitude_error * self.gains.k_p - velocity_error * self.gains.k_d
-            + feed_forward
+        let torque = self.pd_torque(&attitude_error, &velocity_error) + feed_forward
             - self.model.spring_torque(attitude);
         ControlOutput {
             torque,
@@ -214,11 +249,19 @@ impl GeometricController {
     }
 
     /// Lyapunov function `½ e_ωᵀ I e_ω + ½ k_P |e_R|²`: V of §4.5 for regulation, W of §4.6
-    /// for tracking (physics.md §4.5, §4.6).
+    /// for tracking (physics.md §4.5, §4.6). For inertia-scaled gains the potential is
+    /// `½ k_P e_Rᵀ I e_R`, the quadratic form of §11 (a Lyapunov function exactly only for
+    /// isotropic I or a principal-axis error, since d/dt e_R = ω only there).
     pub fn lyapunov(&self, output: &ControlOutput) -> f64 {
+        let i = self.model.inertia().matrix();
         let e_omega = output.velocity_error;
-        0.5 * e_omega.dot(&(self.model.inertia().matrix() * e_omega))
-            + 0.5 * self.gains.k_p * output.attitude_error.norm_squared()
+        let e_r = output.attitude_error;
+        let potential = if self.gains.inertia_scaled {
+            e_r.dot(&(i * e_r))
+        } else {
+            e_r.norm_squared()
+        };
+        0.5 * e_omega.dot(&(i * e_omega)) + 0.5 * self.gains.k_p * potential
     }
 }
 

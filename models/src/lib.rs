@@ -5,9 +5,10 @@
 //! the bottom of the module they exercise.
 #![warn(missing_docs)]
 
-// SO(3) paddle module (physics.md §4)
+// SO(3) paddle module (physics.md §4, §11)
 pub mod attitude;
 pub mod observer;
+pub mod optimal_gains;
 pub mod rigid_body;
 pub mod so3;
 
