@@ -12,8 +12,9 @@ pub mod optimal_gains;
 pub mod rigid_body;
 pub mod so3;
 
-// Delta robot (physics.md §2, §3)
+// Delta robot (physics.md §2, §3, §10)
 pub mod delta;
+pub mod tool_regulation;
 
 // Visual servoing loop (physics.md §5, §6, §7)
 pub mod ball;

@@ -176,6 +176,17 @@ fn damping_for(k_p: f64, weights: &CostWeights, gamma: f64) -> f64 {
 /// With k_D(k_P) substituted, the k_P equation is increasing in k_P, so it has one root in
 /// [0, √(q_R/r)]; it is found by bisection to adjacent doubles. γ = 0 is closed form.
 /// Errors: γ not finite or negative.
+///
+/// # Example
+/// ```
+/// use models::optimal_gains::{CostWeights, discounted_gains};
+/// let gains = discounted_gains(&CostWeights::unit(), 0.0)?;
+/// approx::assert_relative_eq!(gains.k_p, 1.0);
+/// approx::assert_relative_eq!(gains.k_d, 3f64.sqrt());
+/// let paddle = discounted_gains(&CostWeights::paddle(), 0.0)?;
+/// assert_eq!((paddle.k_p, paddle.k_d), (900.0, 60.0));
+/// # Ok::<(), models::optimal_gains::RiccatiError>(())
+/// ```
 pub fn discounted_gains(weights: &CostWeights, gamma: f64) -> Result<OptimalGains, RiccatiError> {
     check_discount(gamma)?;
     let target = weights.q_r / weights.r;
