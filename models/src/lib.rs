@@ -5,14 +5,16 @@
 //! the bottom of the module they exercise.
 #![warn(missing_docs)]
 
-// SO(3) paddle module (physics.md §4)
+// SO(3) paddle module (physics.md §4, §11)
 pub mod attitude;
 pub mod observer;
+pub mod optimal_gains;
 pub mod rigid_body;
 pub mod so3;
 
-// Delta robot (physics.md §2, §3)
+// Delta robot (physics.md §2, §3, §10)
 pub mod delta;
+pub mod tool_regulation;
 
 // Visual servoing loop (physics.md §5, §6, §7)
 pub mod ball;
