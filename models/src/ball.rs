@@ -2,9 +2,15 @@
 //! integrated by classical RK4 with an internal step of at most 1/6000 s, over any outer step.
 //!
 //! Test modes of §6.1: constant velocity, ballistic without drag, the full model, and a kinematic
-//! circle (an extra mode for tracking tests). The optional paddle impact of §6.1 is not implemented.
+//! circle (an extra mode for tracking tests).
+//!
+//! The paddle impact (§6.1, §9.2) is detected inside the step by [`Ball::step_with_paddle`]
+//! (physics.md §9.3): the crossing of the paddle plane is found on the Hermite dense output of
+//! each RK4 substep, the state is advanced to it by a partial RK4 step, the impact law is applied
+//! there and the substep is finished. The same root finder gives plane crossings for prediction
+//! ([`Ball::predict_crossing`], the hit plane Π_h and the landing plane of §9).
 
-use nalgebra::Vector3;
+use nalgebra::{Matrix3, Vector3};
 use std::f64::consts::PI;
 use thiserror::Error;
 
@@ -289,6 +295,433 @@ impl Ball {
         self.p = p;
         self.v = v;
         Ok(())
+    }
+}
+
+/// Bisection stops when the bracket on ϑ is this narrow (physics.md §9.3).
+pub const CROSSING_TOLERANCE: f64 = 1e-15;
+
+/// Monomial coefficients (c0, c1, c2, c3) in ϑ ∈ [0, 1] of the cubic Hermite interpolant of a
+/// scalar with values s0, s1 and time derivatives w0, w1 at the ends of a step of length h
+/// (physics.md §9.3, the dense output p_H(ϑ) projected on a direction).
+pub fn hermite_coefficients(s0: f64, w0: f64, s1: f64, w1: f64, h: f64) -> [f64; 4] {
+    let (hw0, hw1) = (h * w0, h * w1);
+    [
+        s0,
+        hw0,
+        -3.0 * s0 - 2.0 * hw0 + 3.0 * s1 - hw1,
+        2.0 * s0 + hw0 - 2.0 * s1 + hw1,
+    ]
+}
+
+fn cubic(c: &[f64; 4], x: f64) -> f64 {
+    ((c[3] * x + c[2]) * x + c[1]) * x + c[0]
+}
+
+/// First ϑ* ∈ (0, 1] where the cubic d(ϑ) = c0 + c1ϑ + c2ϑ² + c3ϑ³ goes from > 0 to ≤ 0
+/// (physics.md §9.3 step 1): only if d(0) > 0; [0, 1] is split at the real roots of d′ in
+/// (0, 1), d is monotone on each piece, and the root of the first piece that ends at d ≤ 0 is
+/// bisected to [`CROSSING_TOLERANCE`]. Returns the end of the final bracket where d ≤ 0.
+pub fn first_crossing(c: &[f64; 4]) -> Option<f64> {
+    if !(c[0] > 0.0) || c.iter().any(|x| !x.is_finite()) {
+        return None;
+    }
+    // d′(ϑ) = 3c3 ϑ² + 2c2 ϑ + c1.
+    let (a, b, k) = (3.0 * c[3], 2.0 * c[2], c[1]);
+    let mut splits: Vec<f64> = Vec::with_capacity(4);
+    splits.push(0.0);
+    let mut roots = [f64::NAN; 2];
+    if a == 0.0 {
+        if b != 0.0 {
+            roots[0] = -k / b;
+        }
+    } else {
+        let disc = b * b - 4.0 * a * k;
+        if disc >= 0.0 {
+            // Stable form: no cancellation when a is tiny (the usual Hermite case).
+            let q = -0.5 * (b + b.signum() * disc.sqrt());
+            roots[0] = q / a;
+            if q != 0.0 {
+                roots[1] = k / q;
+            }
+        }
+    }
+    roots.sort_by(|x, y| x.total_cmp(y));
+    splits.extend(roots.iter().copied().filter(|r| *r > 0.0 && *r < 1.0));
+    splits.push(1.0);
+    for w in splits.windows(2) {
+        let (mut lo, mut hi) = (w[0], w[1]);
+        if cubic(c, hi) <= 0.0 {
+            if !(cubic(c, lo) > 0.0) {
+                return Some(lo);
+            }
+            while hi - lo > CROSSING_TOLERANCE {
+                let mid = 0.5 * (lo + hi);
+                if mid <= lo || mid >= hi {
+                    break;
+                }
+                if cubic(c, mid) > 0.0 {
+                    lo = mid;
+                } else {
+                    hi = mid;
+                }
+            }
+            return Some(hi);
+        }
+    }
+    None
+}
+
+/// The paddle of physics.md §9.1/§9.3: disc centre `c = P + ^E p_pad`, radius R_pad, normal
+/// restitution e_n.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct PaddleParams {
+    /// ^E p_pad, disc centre offset from the platform centre P (m), default (0.10, 0, −0.15).
+    pub offset: Vector3<f64>,
+    /// R_pad, disc radius (m), default 0.075.
+    pub radius: f64,
+    /// e_n, normal restitution, default 0.85.
+    pub restitution: f64,
+}
+
+impl Default for PaddleParams {
+    fn default() -> Self {
+        Self {
+            offset: Vector3::new(0.10, 0.0, -0.15),
+            radius: 0.075,
+            restitution: 0.85,
+        }
+    }
+}
+
+impl PaddleParams {
+    /// Checks the ranges: offset finite, R_pad > 0, e_n ∈ [0, 1].
+    pub fn validate(&self) -> Result<(), BallError> {
+        let bad = |name, value, why| Err(BallError::BadParameter { name, value, why });
+        if let Some(&value) = self.offset.iter().find(|x| !x.is_finite()) {
+            return bad("paddle offset", value, "finite");
+        }
+        if !(self.radius.is_finite() && self.radius > 0.0) {
+            return bad("paddle radius", self.radius, "finite and > 0");
+        }
+        if !(self.restitution >= 0.0 && self.restitution <= 1.0) {
+            return bad("restitution e_n", self.restitution, "in [0, 1]");
+        }
+        Ok(())
+    }
+}
+
+/// Paddle pose and velocity latched at a master event t_k (physics.md §9.3): over the step the
+/// centre moves as `c(t) = c_k + (t − t_k) V_k` with V_k, n_k, ω_k held.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct PaddleLatch {
+    /// Latch time t_k (s).
+    pub t: f64,
+    /// Disc centre c_k = P + ^E p_pad (m).
+    pub center: Vector3<f64>,
+    /// Disc centre velocity V_k = Ṗ (m/s).
+    pub velocity: Vector3<f64>,
+    /// Face normal n_k = R e_3 (unit).
+    pub normal: Vector3<f64>,
+    /// Spatial angular velocity ω_k = R ω (rad/s).
+    pub spin: Vector3<f64>,
+    /// Disc radius R_pad (m).
+    pub radius: f64,
+    /// Normal restitution e_n.
+    pub restitution: f64,
+}
+
+impl PaddleLatch {
+    /// Latches the component inputs at t_k: platform P, Ṗ (delta robot) and the paddle
+    /// attitude R with its body angular velocity ω (rigid body), physics.md §9.3.
+    pub fn new(
+        t: f64,
+        platform: &Vector3<f64>,
+        platform_velocity: &Vector3<f64>,
+        attitude: &Matrix3<f64>,
+        angular_velocity: &Vector3<f64>,
+        paddle: &PaddleParams,
+    ) -> Result<Self, BallError> {
+        paddle.validate()?;
+        if !t.is_finite() {
+            return Err(BallError::NonFinite {
+                what: "latch time",
+                value: t,
+                t,
+            });
+        }
+        finite("platform position P", platform, t)?;
+        finite("platform velocity dP", platform_velocity, t)?;
+        finite("paddle angular velocity", angular_velocity, t)?;
+        if let Some(&value) = attitude.iter().find(|x| !x.is_finite()) {
+            return Err(BallError::NonFinite {
+                what: "paddle attitude R",
+                value,
+                t,
+            });
+        }
+        let ortho = (attitude.transpose() * attitude - Matrix3::identity()).amax();
+        if !(ortho < 1e-6 && (attitude.determinant() - 1.0).abs() < 1e-6) {
+            return Err(BallError::BadParameter {
+                name: "paddle attitude R",
+                value: ortho,
+                why: "a rotation matrix (to 1e-6)",
+            });
+        }
+        Ok(Self {
+            t,
+            center: platform + paddle.offset,
+            velocity: *platform_velocity,
+            normal: attitude.column(2).into_owned(),
+            spin: attitude * angular_velocity,
+            radius: paddle.radius,
+            restitution: paddle.restitution,
+        })
+    }
+
+    /// Disc centre c(t) = c_k + (t − t_k) V_k.
+    pub fn center_at(&self, t: f64) -> Vector3<f64> {
+        self.center + self.velocity * (t - self.t)
+    }
+
+    /// Contact-point velocity `v_c = V + ω × (p_b − ρ_b n − c)` (physics.md §9.2) at time t.
+    pub fn contact_velocity(&self, t: f64, ball: &Vector3<f64>, ball_radius: f64) -> Vector3<f64> {
+        let c = self.center_at(t);
+        self.velocity + self.spin.cross(&(ball - self.normal * ball_radius - c))
+    }
+}
+
+/// Impact law of physics.md §6.1/§9.2: `v⁺ = v⁻ − (1 + e_n)((v⁻ − v_c)·n) n` when the ball
+/// approaches the face ((v⁻ − v_c)·n < 0); `None` otherwise (no impact).
+pub fn impact_velocity(
+    v_minus: &Vector3<f64>,
+    contact_velocity: &Vector3<f64>,
+    normal: &Vector3<f64>,
+    restitution: f64,
+) -> Option<Vector3<f64>> {
+    let approach = (v_minus - contact_velocity).dot(normal);
+    (approach < 0.0).then(|| v_minus - normal * ((1.0 + restitution) * approach))
+}
+
+/// Why a crossing of the paddle plane is not an impact (physics.md §9.3 step 3).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum NoImpact {
+    /// |r_t| > R_pad: the plane is crossed outside the disc (rim not modelled).
+    OutsideDisc,
+    /// (v_b − v_c)·n ≥ 0: the ball does not approach the face.
+    NotApproaching,
+}
+
+/// A crossing of the paddle plane found inside a ball step (physics.md §9.3).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct PaddleCrossing {
+    /// Crossing time t_c = t_j + ϑ* h (s).
+    pub t: f64,
+    /// Phase ϑ* within the RK4 substep.
+    pub phase: f64,
+    /// Ball position at t_c (kept by the impact) (m).
+    pub position: Vector3<f64>,
+    /// Ball velocity before the impact v_b⁻ (m/s).
+    pub v_minus: Vector3<f64>,
+    /// Ball velocity after it, v_b⁺ (equal to v_b⁻ when there is no impact) (m/s).
+    pub v_plus: Vector3<f64>,
+    /// Contact-point velocity v_c (m/s).
+    pub contact_velocity: Vector3<f64>,
+    /// In-plane offset r_t of the ball centre from the disc centre (m).
+    pub r_t: Vector3<f64>,
+    /// `None` if the impact law was applied, else why not.
+    pub no_impact: Option<NoImpact>,
+}
+
+impl PaddleCrossing {
+    /// The impact law was applied.
+    pub fn is_impact(&self) -> bool {
+        self.no_impact.is_none()
+    }
+}
+
+/// A crossing of a fixed plane `n·p = offset` in the direction of −n (physics.md §9.3 root on
+/// the dense output), e.g. the hit plane Π_h or the landing plane z_L.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct PlaneCrossing {
+    /// Crossing time (s).
+    pub t: f64,
+    /// Ball position there, from a partial RK4 step (m).
+    pub position: Vector3<f64>,
+    /// Ball velocity there (m/s).
+    pub velocity: Vector3<f64>,
+}
+
+impl Ball {
+    /// One classical RK4 step of length h from (p, v) (physics.md §6.1).
+    fn rk4(&self, p: &Vector3<f64>, v: &Vector3<f64>, h: f64) -> (Vector3<f64>, Vector3<f64>) {
+        let k1v = self.acceleration(v);
+        let v2 = v + k1v * (0.5 * h);
+        let k2v = self.acceleration(&v2);
+        let v3 = v + k2v * (0.5 * h);
+        let k3v = self.acceleration(&v3);
+        let v4 = v + k3v * h;
+        let k4v = self.acceleration(&v4);
+        (
+            p + (v + (v2 + v3) * 2.0 + v4) * (h / 6.0),
+            v + (k1v + (k2v + k3v) * 2.0 + k4v) * (h / 6.0),
+        )
+    }
+
+    /// Sets the state (m, m/s), e.g. to restore a snapshot; errors on a non-finite value.
+    pub fn set_state(&mut self, p: Vector3<f64>, v: Vector3<f64>, t: f64) -> Result<(), BallError> {
+        finite("position", &p, t)?;
+        finite("velocity", &v, t)?;
+        self.p = p;
+        self.v = v;
+        Ok(())
+    }
+
+    /// Like [`Ball::step`] with the paddle of `latch` (physics.md §9.3): per RK4 substep
+    /// [t_j, t_j + h], the cubic `d(ϑ) = n_k·(p_H(ϑ) − c(t_j + ϑh)) − ρ_b` on the Hermite dense
+    /// output is searched for its first crossing ϑ* ([`first_crossing`]); the state at t_c is one
+    /// RK4 step of ϑ*h; if |r_t| ≤ R_pad and (v_b − v_c)·n_k < 0 the impact law is applied
+    /// (p_b kept) and the substep is finished by RK4 over (1 − ϑ*)h.
+    ///
+    /// Returns the impact of the step if there was one, else the last crossing without impact,
+    /// else `None`. The kinematic circle mode ignores the paddle.
+    pub fn step_with_paddle(
+        &mut self,
+        t: f64,
+        h: f64,
+        latch: &PaddleLatch,
+    ) -> Result<Option<PaddleCrossing>, BallError> {
+        if !(h.is_finite() && h >= 0.0 && t.is_finite()) {
+            return Err(BallError::BadStep { h, t });
+        }
+        if matches!(self.mode, BallMode::Circle(_)) || h == 0.0 {
+            self.step(t, h)?;
+            return Ok(None);
+        }
+        let n_sub = ((h / self.params.h_max) * (1.0 - 1e-12)).ceil().max(1.0);
+        let hi = h / n_sub;
+        let rho = self.params.radius;
+        let n = latch.normal;
+        let (mut p, mut v) = (self.p, self.v);
+        let mut result: Option<PaddleCrossing> = None;
+        for j in 0..(n_sub as u64) {
+            let t_j = t + j as f64 * hi;
+            let (p1, v1) = self.rk4(&p, &v, hi);
+            let gap = |t: f64, p: &Vector3<f64>| n.dot(&(p - latch.center_at(t))) - rho;
+            let coeffs = hermite_coefficients(
+                gap(t_j, &p),
+                n.dot(&(v - latch.velocity)),
+                gap(t_j + hi, &p1),
+                n.dot(&(v1 - latch.velocity)),
+                hi,
+            );
+            let Some(phase) = first_crossing(&coeffs) else {
+                (p, v) = (p1, v1);
+                continue;
+            };
+            let t_c = t_j + phase * hi;
+            let (p_c, v_c_ball) = self.rk4(&p, &v, phase * hi);
+            let rel = p_c - latch.center_at(t_c);
+            let r_t = rel - n * rel.dot(&n);
+            let v_contact = latch.contact_velocity(t_c, &p_c, rho);
+            let v_plus = impact_velocity(&v_c_ball, &v_contact, &n, latch.restitution);
+            let no_impact = if r_t.norm() > latch.radius {
+                Some(NoImpact::OutsideDisc)
+            } else if v_plus.is_none() {
+                Some(NoImpact::NotApproaching)
+            } else {
+                None
+            };
+            let crossing = PaddleCrossing {
+                t: t_c,
+                phase,
+                position: p_c,
+                v_minus: v_c_ball,
+                v_plus: if no_impact.is_none() {
+                    v_plus.unwrap_or(v_c_ball)
+                } else {
+                    v_c_ball
+                },
+                contact_velocity: v_contact,
+                r_t,
+                no_impact,
+            };
+            if crossing.is_impact() {
+                (p, v) = self.rk4(&p_c, &crossing.v_plus, (1.0 - phase) * hi);
+            } else {
+                (p, v) = (p1, v1);
+            }
+            if crossing.is_impact() || result.is_none_or(|r| !r.is_impact()) {
+                result = Some(crossing);
+            }
+        }
+        finite("position", &p, t + h)?;
+        finite("velocity", &v, t + h)?;
+        self.p = p;
+        self.v = v;
+        Ok(result)
+    }
+
+    /// Predicts the flight from the current state at `t0`, in RK4 substeps of exactly h_max
+    /// (the tick grid when t0 is on it), until the first crossing of the plane `n·p = offset`
+    /// towards −n (physics.md §9.3 root finding with d = n·p − offset on the dense output),
+    /// or `t_max` (`None`: no crossing before it). The ball itself is not changed.
+    pub fn predict_crossing(
+        &self,
+        t0: f64,
+        normal: &Vector3<f64>,
+        offset: f64,
+        t_max: f64,
+    ) -> Result<Option<PlaneCrossing>, BallError> {
+        if !(t0.is_finite() && t_max.is_finite()) {
+            return Err(BallError::BadStep {
+                h: t_max - t0,
+                t: t0,
+            });
+        }
+        finite("plane normal", normal, t0)?;
+        if !offset.is_finite() {
+            return Err(BallError::NonFinite {
+                what: "plane offset",
+                value: offset,
+                t: t0,
+            });
+        }
+        let h = self.params.h_max;
+        let (mut p, mut v) = (self.p, self.v);
+        let mut j = 0u64;
+        loop {
+            let t_j = t0 + j as f64 * h;
+            if t_j >= t_max {
+                return Ok(None);
+            }
+            let (p1, v1) = self.rk4(&p, &v, h);
+            let coeffs = hermite_coefficients(
+                normal.dot(&p) - offset,
+                normal.dot(&v),
+                normal.dot(&p1) - offset,
+                normal.dot(&v1),
+                h,
+            );
+            if let Some(phase) = first_crossing(&coeffs) {
+                let (pc, vc) = self.rk4(&p, &v, phase * h);
+                finite("predicted position", &pc, t_j)?;
+                return Ok(Some(PlaneCrossing {
+                    t: t_j + phase * h,
+                    position: pc,
+                    velocity: vc,
+                }));
+            }
+            if !(p1.iter().all(|x| x.is_finite()) && v1.iter().all(|x| x.is_finite())) {
+                return Err(BallError::NonFinite {
+                    what: "predicted state",
+                    value: f64::NAN,
+                    t: t_j,
+                });
+            }
+            (p, v) = (p1, v1);
+            j += 1;
+        }
     }
 }
 

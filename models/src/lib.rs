@@ -21,3 +21,8 @@ pub mod closed_loop;
 pub mod joint_control;
 pub mod planner;
 pub mod visual_control;
+
+// Ping-pong hit (physics.md §9)
+pub mod hit;
+pub mod hit_control;
+pub mod pingpong_loop;
