@@ -873,3 +873,163 @@ mod tests {
         }
     }
 }
+
+/// physics.md §9.5 T-H3: the ball component alone against a prescribed paddle motion.
+#[cfg(test)]
+mod paddle_tests {
+    use super::*;
+    use crate::hit::{HitParams, HitSolution, predict_hit_plane, solve_hit};
+
+    struct Th3 {
+        crossings: Vec<PaddleCrossing>,
+        landing: Option<PlaneCrossing>,
+    }
+
+    fn solution() -> (BallParams, HitParams, HitSolution) {
+        let (bp, hp) = (BallParams::default(), HitParams::default());
+        let (p0, v0) = (
+            Vector3::new(2.30, 0.15, -1.05),
+            Vector3::new(-5.00, -0.25, 2.60),
+        );
+        let pr = predict_hit_plane(&bp, hp.x_h, hp.horizon, 0.0, &p0, &v0).expect("crossing");
+        (bp, hp, solve_hit(&bp, &hp, &pr).expect("hit"))
+    }
+
+    /// Paddle `c(t) = c_h + shift + V_h(t − t̂_h) + ½A(t − t̂_h)²`, n = n_p, ω = 0, latched every
+    /// 0.5 ms; the ball steps 0.5 ms (3 substeps). Landing: first z_L crossing after the last
+    /// crossing, predicted from the state at the end of that step (the run goes on without
+    /// any further crossing).
+    fn run(accel: Vector3<f64>, shift: Vector3<f64>) -> Th3 {
+        let (bp, hp, s) = solution();
+        let t_h = s.prediction.t;
+        let mut ball = Ball::new(
+            BallMode::Full,
+            bp,
+            0.0,
+            Vector3::new(2.30, 0.15, -1.05),
+            Vector3::new(-5.00, -0.25, 2.60),
+        )
+        .expect("valid");
+        let attitude = s.attitude;
+        let mut out = Th3 {
+            crossings: vec![],
+            landing: None,
+        };
+        for k in 0..1000u64 {
+            let t = k as f64 / 2000.0;
+            let dt = t - t_h;
+            let c = s.paddle_center + shift + s.paddle_velocity * dt + accel * (0.5 * dt * dt);
+            let v = s.paddle_velocity + accel * dt;
+            let latch = PaddleLatch::new(
+                t,
+                &(c - hp.paddle.offset),
+                &v,
+                &attitude,
+                &Vector3::zeros(),
+                &hp.paddle,
+            )
+            .expect("valid latch");
+            if let Some(crossing) = ball.step_with_paddle(t, 0.5e-3, &latch).expect("step") {
+                out.crossings.push(crossing);
+                out.landing = ball
+                    .predict_crossing(t + 0.5e-3, &Vector3::z(), hp.landing.z, 5.0)
+                    .expect("finite");
+            }
+        }
+        out
+    }
+
+    fn miss(landing: &PlaneCrossing) -> f64 {
+        let p_l = HitParams::default().landing;
+        (landing.position.xy() - p_l.xy()).norm()
+    }
+
+    #[test]
+    fn t_h3a_latched_paddle_at_the_hit_pose() {
+        let (_, hp, s) = solution();
+        let r = run(Vector3::zeros(), Vector3::zeros());
+        assert_eq!(r.crossings.len(), 1);
+        let c = r.crossings[0];
+        let landing = r.landing.expect("lands");
+        println!(
+            "T-H3a: t_c - t_h = {:.2e}, phase = {:.6} (ref 0.084040), |r_t| = {:.2e}, |landing - p_L| = {:.2e} at t = {:.12}",
+            c.t - s.prediction.t,
+            c.phase,
+            c.r_t.norm(),
+            (landing.position - hp.landing).amax(),
+            landing.t
+        );
+        assert!(c.is_impact());
+        assert!((c.t - s.prediction.t).abs() < 1e-12);
+        assert!((c.phase - 0.084040).abs() < 5e-7);
+        assert!(c.r_t.norm() < 1e-12);
+        assert!((landing.position - hp.landing).amax() < 1e-12);
+        assert!((c.v_plus - s.v_plus).amax() < 1e-9);
+    }
+
+    #[test]
+    fn t_h3b_accelerating_paddle() {
+        let r = run(Vector3::new(-20.0, 0.0, 10.0), Vector3::zeros());
+        assert_eq!(r.crossings.len(), 1);
+        let c = r.crossings[0];
+        let landing = r.landing.expect("lands");
+        let v_ref = Vector3::new(5.4351314039, -0.7988615206, 0.8430759883);
+        println!(
+            "T-H3b: t_c = {:.12} (ref 0.457680622971), v+ = {:?}, |dv+| = {:.2e}, miss = {:.4} mm (ref 2.3702)",
+            c.t,
+            c.v_plus.as_slice(),
+            (c.v_plus - v_ref).amax(),
+            miss(&landing) * 1e3
+        );
+        assert!(c.is_impact());
+        assert!((c.t - 0.457680622971).abs() < 1e-9);
+        assert!((c.v_plus - v_ref).amax() < 1e-9);
+        assert!((miss(&landing) - 2.3702e-3).abs() < 5e-8);
+    }
+
+    #[test]
+    fn t_h3c_shifted_paddle_is_missed() {
+        let r = run(Vector3::zeros(), Vector3::new(0.0, 0.08, 0.0));
+        assert_eq!(r.crossings.len(), 1);
+        let c = r.crossings[0];
+        println!(
+            "T-H3c: plane crossed at {:.10} (ref 0.4586319561), |r_t| = {:.6} (ref 0.080282), {:?}",
+            c.t,
+            c.r_t.norm(),
+            c.no_impact
+        );
+        assert_eq!(c.no_impact, Some(NoImpact::OutsideDisc));
+        assert_eq!(c.v_plus, c.v_minus);
+        assert!((c.t - 0.4586319561).abs() < 1e-9);
+        assert!((c.r_t.norm() - 0.080282).abs() < 5e-7);
+    }
+
+    #[test]
+    fn crossing_root_finder_and_bad_latch() {
+        // d(ϑ) = −(ϑ − 0.3)(ϑ − 0.6)(ϑ − 0.9) = 0.162 − 0.99ϑ + 1.8ϑ² − ϑ³: first down-crossing
+        // at 0.3; its negative starts at d(0) < 0 and has none.
+        let c = [0.162, -0.99, 1.8, -1.0];
+        let root = first_crossing(&c).expect("root");
+        assert!((root - 0.3).abs() < 1e-14, "{root}");
+        assert_eq!(first_crossing(&c.map(|x| -x)), None);
+        // A dip that touches zero only between samples is found through the split at d' = 0:
+        // d = (ϑ − 0.5)² − 1e-6 ≥ 0 at both ends.
+        let dip = first_crossing(&[0.25 - 1e-6, -1.0, 1.0, 0.0]).expect("dip root");
+        assert!((dip - 0.499).abs() < 1e-12, "{dip}");
+        assert_eq!(first_crossing(&[1.0, 0.0, 0.0, 0.0]), None);
+        let bad = PaddleLatch::new(
+            0.0,
+            &Vector3::zeros(),
+            &Vector3::zeros(),
+            &(Matrix3::identity() * 2.0),
+            &Vector3::zeros(),
+            &PaddleParams::default(),
+        );
+        assert!(matches!(bad, Err(BallError::BadParameter { .. })));
+        let bad = PaddleParams {
+            restitution: 1.5,
+            ..PaddleParams::default()
+        };
+        assert!(bad.validate().is_err());
+    }
+}
