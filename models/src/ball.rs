@@ -323,7 +323,7 @@ fn cubic(c: &[f64; 4], x: f64) -> f64 {
 /// (0, 1), d is monotone on each piece, and the root of the first piece that ends at d ≤ 0 is
 /// bisected to [`CROSSING_TOLERANCE`]. Returns the end of the final bracket where d ≤ 0.
 pub fn first_crossing(c: &[f64; 4]) -> Option<f64> {
-    if !(c[0] > 0.0) || c.iter().any(|x| !x.is_finite()) {
+    if c.iter().any(|x| !x.is_finite()) || c[0] <= 0.0 {
         return None;
     }
     // d′(ϑ) = 3c3 ϑ² + 2c2 ϑ + c1.
@@ -352,7 +352,7 @@ pub fn first_crossing(c: &[f64; 4]) -> Option<f64> {
     for w in splits.windows(2) {
         let (mut lo, mut hi) = (w[0], w[1]);
         if cubic(c, hi) <= 0.0 {
-            if !(cubic(c, lo) > 0.0) {
+            if cubic(c, lo) <= 0.0 {
                 return Some(lo);
             }
             while hi - lo > CROSSING_TOLERANCE {

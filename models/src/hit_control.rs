@@ -407,7 +407,7 @@ impl HitController {
         let lead = c.lead_periods * c.period;
         let t_end = prediction.t - lead;
         let d = t_end - t;
-        if !(d > 0.0) {
+        if d.is_nan() || d <= 0.0 {
             return Err(Infeasible::TooLate(d));
         }
         let v_h = solution.paddle_velocity;
@@ -418,7 +418,7 @@ impl HitController {
             &v_h,
             d,
         );
-        if !(peak <= 0.5 * c.a_lim) {
+        if peak.is_nan() || peak > 0.5 * c.a_lim {
             return Err(Infeasible::Acceleration(peak));
         }
         Ok(HitPlan {
