@@ -328,8 +328,6 @@ pub fn first_crossing(c: &[f64; 4]) -> Option<f64> {
     }
     // d′(ϑ) = 3c3 ϑ² + 2c2 ϑ + c1.
     let (a, b, k) = (3.0 * c[3], 2.0 * c[2], c[1]);
-    let mut splits: Vec<f64> = Vec::with_capacity(4);
-    splits.push(0.0);
     let mut roots = [f64::NAN; 2];
     if a == 0.0 {
         if b != 0.0 {
@@ -347,9 +345,15 @@ pub fn first_crossing(c: &[f64; 4]) -> Option<f64> {
         }
     }
     roots.sort_by(|x, y| x.total_cmp(y));
-    splits.extend(roots.iter().copied().filter(|r| *r > 0.0 && *r < 1.0));
-    splits.push(1.0);
-    for w in splits.windows(2) {
+    // Piece ends 0 < r1 < r2 < 1 (no allocation: this runs once per ball substep).
+    let mut splits = [0.0; 4];
+    let mut len = 1;
+    for r in roots.into_iter().filter(|r| *r > 0.0 && *r < 1.0) {
+        splits[len] = r;
+        len += 1;
+    }
+    splits[len] = 1.0;
+    for w in splits[..=len].windows(2) {
         let (mut lo, mut hi) = (w[0], w[1]);
         if cubic(c, hi) <= 0.0 {
             if cubic(c, lo) <= 0.0 {
@@ -624,24 +628,20 @@ impl Ball {
             let rel = p_c - latch.center_at(t_c);
             let r_t = rel - n * rel.dot(&n);
             let v_contact = latch.contact_velocity(t_c, &p_c, rho);
-            let v_plus = impact_velocity(&v_c_ball, &v_contact, &n, latch.restitution);
-            let no_impact = if r_t.norm() > latch.radius {
-                Some(NoImpact::OutsideDisc)
-            } else if v_plus.is_none() {
-                Some(NoImpact::NotApproaching)
+            let (v_plus, no_impact) = if r_t.norm() > latch.radius {
+                (v_c_ball, Some(NoImpact::OutsideDisc))
             } else {
-                None
+                match impact_velocity(&v_c_ball, &v_contact, &n, latch.restitution) {
+                    Some(v_plus) => (v_plus, None),
+                    None => (v_c_ball, Some(NoImpact::NotApproaching)),
+                }
             };
             let crossing = PaddleCrossing {
                 t: t_c,
                 phase,
                 position: p_c,
                 v_minus: v_c_ball,
-                v_plus: if no_impact.is_none() {
-                    v_plus.unwrap_or(v_c_ball)
-                } else {
-                    v_c_ball
-                },
+                v_plus,
                 contact_velocity: v_contact,
                 r_t,
                 no_impact,
@@ -1002,6 +1002,49 @@ mod paddle_tests {
         assert_eq!(c.v_plus, c.v_minus);
         assert!((c.t - 0.4586319561).abs() < 1e-9);
         assert!((c.r_t.norm() - 0.080282).abs() < 5e-7);
+    }
+
+    #[test]
+    fn impact_law_and_paddle_free_step() {
+        // Normal component reversed and scaled by e_n relative to the contact point, tangential
+        // component kept; a receding ball is no impact.
+        let n = Vector3::new(1.0, 2.0, 2.0) / 3.0;
+        let (v, vc) = (Vector3::new(-3.0, 0.5, -1.0), Vector3::new(0.2, 0.1, 0.3));
+        let vp = impact_velocity(&v, &vc, &n, 0.85).expect("approaching");
+        assert!(((vp - vc).dot(&n) + 0.85 * (v - vc).dot(&n)).abs() < 1e-15);
+        let tangential = |w: Vector3<f64>| w - n * w.dot(&n);
+        assert!((tangential(vp) - tangential(v)).amax() < 1e-15);
+        assert_eq!(impact_velocity(&-v, &vc, &n, 0.85), None);
+        // With the paddle out of reach the contact step is the plain step, bit for bit.
+        let (p0, v0) = (
+            Vector3::new(2.30, 0.15, -1.05),
+            Vector3::new(-5.00, -0.25, 2.60),
+        );
+        let mut a = Ball::new(BallMode::Full, BallParams::default(), 0.0, p0, v0).expect("ok");
+        let mut b = a.clone();
+        let latch = PaddleLatch::new(
+            0.0,
+            &Vector3::new(0.0, 0.0, -0.75),
+            &Vector3::zeros(),
+            &crate::hit::HitParams::default().rest_attitude,
+            &Vector3::zeros(),
+            &PaddleParams::default(),
+        )
+        .expect("latch");
+        for k in 0..400u64 {
+            let t = k as f64 / 2000.0;
+            a.step(t, 0.5e-3).expect("step");
+            assert_eq!(b.step_with_paddle(t, 0.5e-3, &latch).expect("step"), None);
+        }
+        assert_eq!(a, b);
+        // A spinning paddle adds ω × (p_b − ρ_b n − c) to the contact velocity.
+        let spin_latch = PaddleLatch {
+            spin: Vector3::new(0.0, 0.0, 10.0),
+            ..latch
+        };
+        let ball = latch.center + latch.normal * 0.02 + Vector3::new(0.0, 0.05, 0.0);
+        let vc = spin_latch.contact_velocity(0.0, &ball, 0.02);
+        assert!((vc - Vector3::new(-0.5, 0.0, 0.0)).amax() < 1e-15);
     }
 
     #[test]

@@ -196,12 +196,14 @@ pub enum Infeasible {
     Acceleration(f64),
     /// t_c ≤ t_k: the hit is too close to plan a cubic (t_c − t_k in s).
     TooLate(f64),
+    /// The prediction itself failed (a non-finite flight state).
+    PredictionFailed,
 }
 
 impl Infeasible {
     /// Integer code for logging and FMU outputs (1 no crossing, 2 landing, 3 no velocity change,
     /// 4 hit outside workspace, 5 start outside workspace, 6 paddle speed, 7 acceleration,
-    /// 8 too late).
+    /// 8 too late, 9 prediction failed).
     pub fn code(&self) -> i32 {
         match self {
             Infeasible::NoCrossing => 1,
@@ -212,6 +214,7 @@ impl Infeasible {
             Infeasible::PaddleSpeed(_) => 6,
             Infeasible::Acceleration(_) => 7,
             Infeasible::TooLate(_) => 8,
+            Infeasible::PredictionFailed => 9,
         }
     }
 }
@@ -522,6 +525,14 @@ impl HitController {
                 Err(reason) => infeasible = Some(reason),
             }
         }
+        // The plan in force is frozen from the first tick with t_k + T ≥ t_c, even when this
+        // tick brought no new estimate (invalid frames keep the plan).
+        if !self.stopped
+            && let Some(plan) = &self.plan
+            && t + period >= plan.t_cubic_end
+        {
+            self.committed = true;
+        }
 
         let phase = if self.stopped {
             HitPhase::Stop
@@ -574,7 +585,8 @@ fn to_infeasible(e: HitError) -> Infeasible {
     match e {
         HitError::UnreachableLanding { residual, .. } => Infeasible::UnreachableLanding(residual),
         HitError::NoVelocityChange => Infeasible::NoVelocityChange,
-        _ => Infeasible::NoCrossing,
+        HitError::NoCrossing { .. } => Infeasible::NoCrossing,
+        HitError::Ball(_) | HitError::BadParameter { .. } => Infeasible::PredictionFailed,
     }
 }
 
