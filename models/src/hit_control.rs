@@ -335,6 +335,27 @@ pub struct HitOutput {
     pub camera_targets: Option<(Vector3<f64>, Vector3<f64>)>,
 }
 
+/// Everything a [`HitController`] changes from tick to tick, of bounded size: at most
+/// [`HIT_POSE_BUFFER_LEN`] camera poses, the last frame, the plan in force and three flags.
+#[derive(Debug, Clone, PartialEq)]
+pub struct HitState {
+    /// Camera positions (t_k, ^W p_C(t_k)) of the last visual ticks, oldest first.
+    pub poses: Vec<(f64, Vector3<f64>)>,
+    /// Capture time and world position of the last valid frame (frame k−r−1 of the next tick).
+    pub last_frame: Option<(f64, Vector3<f64>)>,
+    /// The plan in force.
+    pub plan: Option<HitPlan>,
+    /// An estimate has existed (without a plan the controller then holds instead of waiting).
+    pub started: bool,
+    /// The plan is frozen.
+    pub committed: bool,
+    /// Stop phase reached.
+    pub stopped: bool,
+}
+
+/// Bound of [`HitState::poses`].
+pub const HIT_POSE_BUFFER_LEN: usize = POSE_BUFFER_LEN;
+
 /// Hit-mode controller state (physics.md §9.4).
 #[derive(Debug, Clone, PartialEq)]
 pub struct HitController {
@@ -377,6 +398,38 @@ impl HitController {
     /// The plan in force.
     pub fn plan(&self) -> Option<&HitPlan> {
         self.plan.as_ref()
+    }
+
+    /// Snapshot of the state between ticks (for FMU get/set state).
+    pub fn state(&self) -> HitState {
+        HitState {
+            poses: self.poses.iter().copied().collect(),
+            last_frame: self.last_frame,
+            plan: self.plan,
+            started: self.started,
+            committed: self.committed,
+            stopped: self.stopped,
+        }
+    }
+
+    /// Puts back a snapshot of a controller with the same settings: later ticks give
+    /// bit-identical outputs. Errors (leaving `self` unchanged) on an oversized pose buffer.
+    pub fn restore(&mut self, state: &HitState) -> Result<(), HitControlError> {
+        if state.poses.len() > POSE_BUFFER_LEN {
+            return Err(HitControlError::BadConfig {
+                name: "state.poses",
+                value: state.poses.len() as f64,
+                why: "at most 16 poses",
+            });
+        }
+        self.poses.clear();
+        self.poses.extend(state.poses.iter().copied());
+        self.last_frame = state.last_frame;
+        self.plan = state.plan;
+        self.started = state.started;
+        self.committed = state.committed;
+        self.stopped = state.stopped;
+        Ok(())
     }
 
     /// Predicts (p̂, v̂) at t_cap to t_k, solves the hit and plans the cubic (§9.4 steps 1–2).
@@ -671,6 +724,10 @@ mod tests {
             }
             ball.step(t, 1.0 / 120.0).expect("finite");
         }
+        // A restored snapshot continues bit for bit.
+        let mut copy = HitController::new(cfg).expect("valid");
+        copy.restore(&hc.state()).expect("restore");
+        assert_eq!(copy, hc);
         let plan = first.expect("plan at k = 3");
         // The estimate is second order, so the prediction is close to, not equal to, T-H1.
         println!(
