@@ -272,7 +272,16 @@ pub fn run_pingpong(config: &PingPongConfig) -> Result<PingPongResult, PingPongE
     };
     let mut paddle_torque = Vector3::zeros();
     let mut tau = Vector3::zeros();
-    let mut latch: Option<PaddleLatch> = None;
+    // Overwritten at k = 0 (a joint tick) with the same values.
+    let mut latch = PaddleLatch::new(
+        0.0,
+        &home,
+        &Vector3::zeros(),
+        &rest,
+        &Vector3::zeros(),
+        &hit_cfg.hit.paddle,
+    )
+    .map_err(ball_err(0.0))?;
 
     let mut visual = Vec::new();
     let mut crossings = Vec::new();
@@ -332,23 +341,21 @@ pub fn run_pingpong(config: &PingPongConfig) -> Result<PingPongResult, PingPongE
             (desired, Vector3::zeros())
         };
         if dynamic && k.is_multiple_of(JOINT_TICKS) {
-            let theta_d_cmd = joint.evaluate(&delta, planner.segment(), t, &x.theta, &x.dtheta)?;
-            tau = theta_d_cmd.tau;
-            max_joint_error = max_joint_error.max((theta_d_cmd.theta_d - x.theta).amax());
+            let cmd = joint.evaluate(&delta, planner.segment(), t, &x.theta, &x.dtheta)?;
+            tau = cmd.tau;
+            max_joint_error = max_joint_error.max((cmd.theta_d - x.theta).amax());
             max_torque = max_torque.max(tau.amax());
         }
         if k.is_multiple_of(JOINT_TICKS) || k.is_multiple_of(VISUAL_TICKS) {
-            latch = Some(
-                PaddleLatch::new(
-                    t,
-                    &platform,
-                    &platform_velocity,
-                    &attitude,
-                    &angular_velocity,
-                    &hit_cfg.hit.paddle,
-                )
-                .map_err(ball_err(t))?,
-            );
+            latch = PaddleLatch::new(
+                t,
+                &platform,
+                &platform_velocity,
+                &attitude,
+                &angular_velocity,
+                &hit_cfg.hit.paddle,
+            )
+            .map_err(ball_err(t))?;
         }
         if k == config.stop_tick {
             let score = score_hit(
@@ -374,8 +381,7 @@ pub fn run_pingpong(config: &PingPongConfig) -> Result<PingPongResult, PingPongE
             });
         }
         let before = ball.clone();
-        let latched = latch.as_ref().expect("latched at k = 0");
-        if let Some(c) = ball.step_with_paddle(t, h0, latched).map_err(ball_err(t))? {
+        if let Some(c) = ball.step_with_paddle(t, h0, &latch).map_err(ball_err(t))? {
             if c.is_impact() && attitude_error_at_hit.is_none() {
                 attitude_error_at_hit = Some(so3::log(&(desired.transpose() * attitude)).norm());
             }
