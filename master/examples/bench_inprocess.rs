@@ -1,5 +1,6 @@
 //! Times mrsim through its library, for `cargo xtask bench`: load (parse, extract,
-//! instantiate), schedule, then the simulation call `Runner::run` alone.
+//! instantiate), schedule (`Simulation` built from the loaded system), then the simulation
+//! call `Simulation::run` alone.
 //!
 //! ```text
 //! bench_inprocess SYSTEM --stop S --interval I [--csv OUT --signals a.y,b.y] [--reps N]
@@ -14,11 +15,12 @@ use std::path::PathBuf;
 use std::process::ExitCode;
 use std::time::Instant;
 
+use mrsim::Simulation;
 use mrsim::load;
 use mrsim::rational::Rational;
-use mrsim::recorder::{CsvRecorder, RecordError, Recorder, Signal, select_signals};
-use mrsim::runner::{RunOptions, RunStats, Runner};
-use mrsim::schedule::{Algorithm, Schedule};
+use mrsim::recorder::{CsvRecorder, RecordError, Recorder, Signal};
+use mrsim::runner::RunStats;
+use mrsim::schedule::Algorithm;
 
 /// Accepts everything, keeps nothing.
 struct NullRecorder;
@@ -99,40 +101,34 @@ fn vmhwm_kb() -> u64 {
 
 /// One repetition: (load s, schedule s, run s, stats, components).
 fn once(args: &Args) -> Result<(f64, f64, f64, RunStats, usize), String> {
-    let file = args.system.display();
     let t0 = Instant::now();
     let loaded = load::load(&args.system, &[]).map_err(|e| e.to_string())?;
     let t1 = Instant::now();
-    let system = &loaded.system;
-    let schedule = Schedule::new(system, args.interval, args.stop, Algorithm::SampleHold)
-        .map_err(|e| format!("{file}: {e}"))?;
-    let signals = if args.csv.is_some() {
-        select_signals(system, &args.signals).map_err(|e| format!("{file}: {e}"))?
+    let builder = Simulation::from_loaded(loaded)
+        .stop(args.stop)
+        .output_interval(args.interval)
+        .algorithm(Algorithm::SampleHold);
+    let recorder: Box<dyn Recorder> = match &args.csv {
+        Some(p) => Box::new(CsvRecorder::create(p).map_err(|e| e.to_string())?),
+        None => Box::new(NullRecorder),
+    };
+    let mut sim = if args.csv.is_some() {
+        builder.signals(args.signals.iter().cloned())
     } else {
-        Vec::new()
-    };
-    let mut csv = match &args.csv {
-        Some(p) => Some(CsvRecorder::create(p).map_err(|e| e.to_string())?),
-        None => None,
-    };
-    let mut null = NullRecorder;
-    let recorder: &mut dyn Recorder = match &mut csv {
-        Some(c) => c,
-        None => &mut null,
-    };
-    let mut runner = Runner::new(system, &schedule, &signals);
-    let mut units = loaded.units;
+        builder.record_none()
+    }
+    .build_with(recorder)
+    .map_err(|e| e.to_string())?;
     let t2 = Instant::now();
-    let stats = runner
-        .run(&mut units, recorder, RunOptions::default())
-        .map_err(|e| format!("{file}: simulation failed: {e}"))?;
+    // The error names the file: `FILE: simulation failed: ...`.
+    let stats = sim.run().map_err(|e| e.to_string())?;
     let t3 = Instant::now();
     Ok((
         (t1 - t0).as_secs_f64(),
         (t2 - t1).as_secs_f64(),
         (t3 - t2).as_secs_f64(),
         stats,
-        units.len(),
+        sim.system().components.len(),
     ))
 }
 

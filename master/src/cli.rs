@@ -9,18 +9,14 @@ use std::process::ExitCode;
 
 use clap::{Parser, Subcommand, ValueEnum};
 
-use crate::load::{self, ParamOverride};
 use crate::plot;
 use crate::rational::Rational;
-use crate::recorder::{CsvRecorder, MemoryRecorder, Recorder, Tee, select_signals};
-use crate::runner::{RunOptions, Runner};
-use crate::schedule::{Algorithm, Schedule};
-use crate::system::{Port, Rate, System};
+use crate::recorder::{CsvRecorder, MemoryRecorder, RecordError, Recorder, Signal};
+use crate::runner::RunOptions;
+use crate::schedule::Algorithm;
+use crate::simulation::{Checked, Error, Simulation, SimulationBuilder};
+use crate::system::{Port, Rate};
 
-/// Stop time when neither the file nor `--stop` gives one, s (as FMPy).
-pub(crate) const DEFAULT_STOP: i64 = 1;
-/// Output points when nothing is periodic and no `--output-interval` is given.
-const DEFAULT_POINTS: i64 = 500;
 /// Events listed by `mrsim info` at most.
 const INFO_EVENTS: usize = 200;
 
@@ -173,109 +169,92 @@ fn split_signals(s: &str) -> Vec<String> {
         .collect()
 }
 
-fn overrides(params: &[String]) -> Result<Vec<ParamOverride>, Failure> {
-    params
-        .iter()
-        .map(|p| {
-            p.parse::<ParamOverride>()
-                .map_err(|e| bad_input(format!("--param `{p}`: {e}")))
-        })
-        .collect()
+/// The simulation of `args`: the file, `--stop`, `--output-interval`, `--param`.
+fn builder(args: &FileArgs) -> SimulationBuilder {
+    let mut b = Simulation::builder(&args.file);
+    if let Some(stop) = args.stop {
+        b = b.stop(stop);
+    }
+    if let Some(interval) = args.output_interval {
+        b = b.output_interval(interval);
+    }
+    for p in &args.params {
+        b = b.param_text(p);
+    }
+    b
 }
 
-/// Stop, output interval and schedule for a loaded system; prints the schedule's warnings.
-fn plan(
-    file: &Path,
-    system: &System,
-    args: &FileArgs,
-    algorithm: Algorithm,
-) -> Result<Schedule, Failure> {
-    let stop = args
-        .stop
-        .or(system.stop_time)
-        .unwrap_or(Rational::integer(DEFAULT_STOP));
-    let interval = match args.output_interval {
-        Some(i) => i,
-        None => default_interval(system, stop)
-            .ok_or_else(|| bad_input(format!("{}: give --output-interval", file.display())))?,
-    };
-    let schedule = Schedule::new(system, interval, stop, algorithm)
-        .map_err(|e| bad_input(format!("{}: {e}", file.display())))?;
-    for w in &schedule.warnings {
-        eprintln!("mrsim: warning: {}: {w}", file.display());
+/// Exit code and line of a failure: 1 when the run failed, 2 for bad input.
+fn failure(e: Error, out: Option<&Path>) -> Failure {
+    match (&e, out) {
+        (Error::Run { .. }, Some(out)) => Failure {
+            code: 1,
+            message: format!("{e} (results so far are in `{}`)", out.display()),
+        },
+        (Error::Run { .. }, None) => Failure {
+            code: 1,
+            message: e.to_string(),
+        },
+        (Error::NoOutputInterval { file }, _) => {
+            bad_input(format!("{}: give --output-interval", file.display()))
+        }
+        _ => bad_input(e.to_string()),
     }
-    Ok(schedule)
 }
 
-/// The shortest period, else (stop - start)/500 (`None` on overflow or a bad stop).
-pub(crate) fn default_interval(system: &System, stop: Rational) -> Option<Rational> {
-    let shortest = system
-        .components
-        .iter()
-        .filter_map(|c| match c.rate {
-            Rate::Periodic(p) if p.num() > 0 => Some(p),
-            _ => None,
-        })
-        .min_by(|a, b| {
-            (a.num() as i128 * b.den() as i128).cmp(&(b.num() as i128 * a.den() as i128))
-        });
-    if shortest.is_some() {
-        return shortest;
-    }
-    let start = system.start_time;
-    let num = stop.num() as i128 * start.den() as i128 - start.num() as i128 * stop.den() as i128;
-    let den = stop.den() as i128 * start.den() as i128 * DEFAULT_POINTS as i128;
-    if num <= 0 {
-        // Let the schedule report the stop before the start.
-        return Some(Rational::integer(1));
-    }
-    let g = gcd(num, den);
-    Rational::new(i64::try_from(num / g).ok()?, i64::try_from(den / g).ok()?).ok()
+/// The CSV file, and the columns in memory too when a plot is drawn (as `Tee`: both get every
+/// call and are both finished; the first error is returned).
+struct Output {
+    csv: CsvRecorder,
+    memory: Option<MemoryRecorder>,
 }
 
-fn gcd(mut a: i128, mut b: i128) -> i128 {
-    while b != 0 {
-        (a, b) = (b, a % b);
+impl Recorder for Output {
+    fn start(&mut self, signals: &[Signal]) -> Result<(), RecordError> {
+        self.csv.start(signals)?;
+        self.memory.as_mut().map_or(Ok(()), |m| m.start(signals))
     }
-    a.abs().max(1)
+
+    fn sample(&mut self, time: f64, values: &[f64], strings: &[String]) -> Result<(), RecordError> {
+        self.csv.sample(time, values, strings)?;
+        self.memory
+            .as_mut()
+            .map_or(Ok(()), |m| m.sample(time, values, strings))
+    }
+
+    fn finish(&mut self) -> Result<(), RecordError> {
+        let a = self.csv.finish();
+        let b = self.memory.as_mut().map_or(Ok(()), Recorder::finish);
+        a.and(b)
+    }
 }
 
 fn run(args: &RunArgs) -> Result<(), Failure> {
     let file = &args.file.file;
-    let loaded = if args.isolate {
-        crate::isolate::load(file, &overrides(&args.file.params)?).map_err(bad_input)?
-    } else {
-        load::load(file, &overrides(&args.file.params)?).map_err(|e| bad_input(e.to_string()))?
-    };
     let algorithm = match args.algorithm {
         AlgorithmArg::SampleHold => Algorithm::SampleHold,
         AlgorithmArg::Jacobi => Algorithm::Jacobi,
     };
-    warn_all(&loaded.warnings);
-    let system = &loaded.system;
-    let schedule = plan(file, system, &args.file, algorithm)?;
     let patterns = args
         .signals
         .as_deref()
         .map(split_signals)
         .unwrap_or_default();
-    let signals = select_signals(system, &patterns)
-        .map_err(|e| bad_input(format!("{}: {e}", file.display())))?;
-    if patterns.is_empty()
-        && let Some(note) = crate::recorder::strings_left_out(system)
-    {
-        eprintln!("mrsim: info: {}: {note}", file.display());
+    let mut sim = builder(&args.file)
+        .algorithm(algorithm)
+        .signals(patterns)
+        .isolate(args.isolate)
+        .build_with_recorder(|_| {
+            Ok(Output {
+                csv: CsvRecorder::create(&args.out)?,
+                memory: args.plot.is_some().then(MemoryRecorder::default),
+            })
+        })
+        .map_err(|e| failure(e, None))?;
+    warn_all(sim.warnings());
+    if let Some(note) = sim.note() {
+        eprintln!("mrsim: info: {note}");
     }
-    let mut csv = CsvRecorder::create(&args.out).map_err(|e| bad_input(e.to_string()))?;
-    let mut memory = MemoryRecorder::default();
-    let recorder: &mut dyn Recorder = &mut csv;
-    let mut tee;
-    let recorder = if args.plot.is_some() {
-        tee = Tee(recorder, &mut memory);
-        &mut tee as &mut dyn Recorder
-    } else {
-        recorder
-    };
 
     let bar = std::io::stderr().is_terminal().then(|| {
         let bar = indicatif::ProgressBar::new(1000);
@@ -296,27 +275,20 @@ fn run(args: &RunArgs) -> Result<(), Failure> {
         realtime: args.realtime,
         progress: Some(&mut progress),
     };
-    let mut units = loaded.units;
-    let result = Runner::new(system, &schedule, &signals).run(&mut units, recorder, options);
+    let result = sim.run_with(options);
     if let Some(bar) = &bar {
         bar.finish_and_clear();
     }
-    let stats = result.map_err(|e| {
-        // Unit, recorder and setup failures all mean the simulation did not complete.
-        Failure {
-            code: 1,
-            message: format!(
-                "{}: simulation failed: {e} (results so far are in `{}`)",
-                file.display(),
-                args.out.display()
-            ),
-        }
-    })?;
+    // Unit, recorder and setup failures all mean the simulation did not complete.
+    let stats = result.map_err(|e| failure(e, Some(&args.out)))?;
     // An FMU that asked to end the run ended it cleanly: one warning line each.
     for t in &stats.terminations {
         eprintln!("mrsim: warning: {}: {t}", file.display());
     }
-    if let Some(png) = &args.plot {
+    let output = sim
+        .into_recorder()
+        .map_err(|e| failure(e, Some(&args.out)))?;
+    if let (Some(png), Some(mut memory)) = (&args.plot, output.memory) {
         if let Some(patterns) = args.plot_signals.as_deref().map(split_signals) {
             keep_columns(&mut memory, &patterns);
         }
@@ -404,13 +376,24 @@ fn seconds(r: Rational) -> String {
     }
 }
 
+/// `mrsim validate` and `mrsim info`: resolved and scheduled, no binary loaded; warnings
+/// printed.
+fn check(args: &FileArgs) -> Result<Checked, Failure> {
+    let checked = builder(args).check().map_err(|e| failure(e, None))?;
+    warn_all(&checked.validated.warnings);
+    for w in &checked.schedule.warnings {
+        eprintln!("mrsim: warning: {}: {w}", args.file.display());
+    }
+    Ok(checked)
+}
+
 fn info(args: &FileArgs) -> Result<(), Failure> {
     let file = &args.file;
-    let loaded =
-        load::validate(file, &overrides(&args.params)?).map_err(|e| bad_input(e.to_string()))?;
-    warn_all(&loaded.warnings);
+    let Checked {
+        validated: loaded,
+        schedule,
+    } = check(args)?;
     let system = &loaded.system;
-    let schedule = plan(file, system, args, Algorithm::SampleHold)?;
     let mut out = String::new();
     let _ = writeln!(out, "system `{}` ({})", system.name, file.display());
     let _ = writeln!(
@@ -529,11 +512,11 @@ fn info(args: &FileArgs) -> Result<(), Failure> {
 
 fn validate(args: &FileArgs) -> Result<(), Failure> {
     let file = &args.file;
-    let loaded =
-        load::validate(file, &overrides(&args.params)?).map_err(|e| bad_input(e.to_string()))?;
-    warn_all(&loaded.warnings);
+    let Checked {
+        validated: loaded,
+        schedule,
+    } = check(args)?;
     let system = &loaded.system;
-    let schedule = plan(file, system, args, Algorithm::SampleHold)?;
     println!(
         "{}: ok: {} components, {} connections, tick {} s",
         file.display(),
@@ -553,36 +536,6 @@ mod tests {
         assert_eq!(
             split_signals("a.x, rb.R[1,2],camera.*,"),
             ["a.x", "rb.R[1,2]", "camera.*"]
-        );
-    }
-
-    #[test]
-    fn default_interval_is_the_shortest_period_or_a_500th() {
-        let mut sys = System {
-            name: "s".into(),
-            components: vec![],
-            connections: vec![],
-            start_time: Rational::integer(0),
-            stop_time: None,
-        };
-        assert_eq!(
-            default_interval(&sys, Rational::integer(10)),
-            Rational::new(1, 50).ok()
-        );
-        sys.components.push(crate::system::Component {
-            name: "c".into(),
-            rate: Rate::Periodic(Rational::new(1, 120).unwrap()),
-            inputs: vec![],
-            outputs: vec![],
-            output_dependencies: vec![],
-            parameters: vec![],
-        });
-        let mut fast = sys.components[0].clone();
-        fast.rate = Rate::Periodic(Rational::new(1, 2000).unwrap());
-        sys.components.push(fast);
-        assert_eq!(
-            default_interval(&sys, Rational::integer(10)),
-            Rational::new(1, 2000).ok()
         );
     }
 

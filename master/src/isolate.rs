@@ -28,8 +28,9 @@ use std::time::{Duration, Instant};
 
 use tempfile::TempDir;
 
-use crate::fmu::{Fmu, FmuUnit, Limits};
-use crate::load::{self, Loaded, ParamOverride};
+use crate::archive::Limits;
+use crate::fmu::{Fmu, FmuUnit};
+use crate::load::{ComponentInfo, LoadError, UnitFactory};
 use crate::unit::{Status, Stepped, Unit, UnitError};
 
 /// The hidden subcommand that hosts one FMU instance.
@@ -626,43 +627,49 @@ impl Drop for IsolatedUnit {
     }
 }
 
-/// [`load::load`] with every component in its own process: the system is resolved here
-/// without loading any binary, then one host per component instantiates it.
-pub fn load(path: &Path, overrides: &[ParamOverride]) -> Result<Loaded, String> {
-    // An .ssp's FMU files live in its extraction folder: keep it until every child has
-    // opened its FMU (spawn waits for the instance), then let it go.
-    let archive = match path.extension() {
-        Some(e) if e.eq_ignore_ascii_case("ssp") => {
-            Some(crate::ssp::read_ssp(path, &Limits::default()).map_err(|e| e.to_string())?)
-        }
-        _ => None,
-    };
-    let target = archive.as_ref().map_or(path, |a| a.ssd.file.as_path());
-    let mut v = load::validate(target, overrides).map_err(|e| e.to_string())?;
-    v.file = path.to_path_buf();
-    let exe: PathBuf =
-        std::env::current_exe().map_err(|e| format!("--isolate: cannot find mrsim itself: {e}"))?;
-    let tmp = Arc::new(
-        tempfile::Builder::new()
+/// The [`UnitFactory`] of `--isolate`: one `mrsim __unit-host` process per component. The
+/// system is resolved in this process without loading any binary; each child opens the
+/// component's .fmu itself (for an .ssp, inside the archive's extraction folder, which the
+/// loader keeps until every child has its instance).
+pub struct Isolated {
+    exe: PathBuf,
+    /// The children's TMPDIR, shared with every unit and removed after the last one.
+    tmp: Arc<TempDir>,
+}
+
+impl Isolated {
+    /// Hosts units with this program itself ([`std::env::current_exe`]), which must be the
+    /// `mrsim` binary (it understands the hidden host subcommand).
+    pub fn new() -> Result<Self, LoadError> {
+        let exe = std::env::current_exe().map_err(|e| LoadError::Isolation {
+            message: format!("--isolate: cannot find mrsim itself: {e}"),
+        })?;
+        Self::with_host(exe)
+    }
+
+    /// Hosts units with the `mrsim` binary `exe`.
+    pub fn with_host(exe: PathBuf) -> Result<Self, LoadError> {
+        let tmp = tempfile::Builder::new()
             .prefix("mrsim-isolate-")
             .tempdir()
-            .map_err(|e| format!("--isolate: cannot create a temporary folder: {e}"))?,
-    );
-    let mut units: Vec<Box<dyn Unit>> = Vec::with_capacity(v.components.len());
-    for info in &v.components {
-        units.push(Box::new(IsolatedUnit::spawn(
-            &exe,
-            &info.fmu.path,
-            &info.name,
-            &tmp,
-        )?));
+            .map_err(|e| LoadError::Isolation {
+                message: format!("--isolate: cannot create a temporary folder: {e}"),
+            })?;
+        Ok(Self {
+            exe,
+            tmp: Arc::new(tmp),
+        })
     }
-    drop(archive);
-    Ok(Loaded {
-        units,
-        system: v.system,
-        components: v.components,
-        warnings: v.warnings,
-        file: v.file,
-    })
+}
+
+impl UnitFactory for Isolated {
+    fn loads_libraries(&self) -> bool {
+        false
+    }
+
+    fn instantiate(&self, component: &ComponentInfo) -> Result<Box<dyn Unit>, LoadError> {
+        let unit = IsolatedUnit::spawn(&self.exe, &component.fmu.path, &component.name, &self.tmp)
+            .map_err(|message| LoadError::Isolation { message })?;
+        Ok(Box::new(unit))
+    }
 }

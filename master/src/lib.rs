@@ -1,20 +1,24 @@
 //! mrsim: an exact multi-rate FMI 2.0 co-simulation master (architecture.md, "mrsim").
 //!
-//! Data flows one way: `ssp`/`fmu` load a [`system::System`] and its [`unit::Unit`]s,
-//! `schedule` turns the rates into exact event times (pure), `runner` drives the units and
-//! hands samples to a `recorder`; `cli` only parses and reports.
+//! Data flows one way: `ssp`/`fmu` (over `archive`) are read by `load` into a validated
+//! [`system::System`] and one [`unit::Unit`] per component (made in this process or, by
+//! `isolate`, in one process each); the pure core, crate `mrsim-core` and re-exported here,
+//! turns the rates into exact event times (`schedule`), drives the units (`runner`) and hands
+//! samples to a `recorder`. [`Simulation`] is the front door over all of it; `cli` only parses
+//! and reports.
 #![warn(missing_docs)]
 
+pub use mrsim_core::{rational, recorder, runner, schedule, system, unit};
+
+pub mod archive;
 pub mod cli;
 pub mod fmu;
-pub mod isolate;
+pub(crate) mod isolate;
 pub mod load;
-pub mod plot;
-pub mod rational;
-pub mod recorder;
-pub mod runner;
-pub mod schedule;
+pub(crate) mod plot;
 pub mod simulate;
+pub mod simulation;
 pub mod ssp;
-pub mod system;
-pub mod unit;
+pub(crate) mod xml;
+
+pub use simulation::{Error, Simulation, SimulationBuilder};

@@ -23,13 +23,13 @@
 use std::collections::HashMap;
 use std::fmt;
 use std::path::{Path, PathBuf};
-use std::str::FromStr;
 use std::sync::Arc;
 
+use crate::archive::{ArchiveError, Limits};
 use crate::fmu::model_description::{Causality, ModelDescription, Variability};
-use crate::fmu::{Fmu, FmuUnit, Limits};
+use crate::fmu::{Fmu, FmuError, FmuUnit, ModelDescriptionError};
 use crate::rational::Rational;
-use crate::ssp::{self, Ssd, SsdComponent};
+use crate::ssp::{self, Ssd, SsdComponent, SspError};
 use crate::system::{Component, Connection, Port, Rate, System, Value, VarType};
 use crate::unit::Unit;
 
@@ -37,118 +37,36 @@ use crate::unit::Unit;
 const MAX_PERIOD_DEN: i64 = 1_000_000_000;
 
 /// Why a file could not be loaded. Every message names the file and the element, component
-/// or variable concerned.
+/// or variable concerned. The lower layers' errors are wrapped as they are (an archive error
+/// is [`LoadError::Archive`] whether it came from a .fmu or an .ssp).
 #[derive(Debug, thiserror::Error)]
 pub enum LoadError {
-    /// A file could not be read or written.
-    #[error("{}: {source}", path.display())]
-    Io {
-        /// The file.
-        path: PathBuf,
-        /// The OS error.
-        source: std::io::Error,
-    },
+    /// An archive (.fmu or .ssp) could not be extracted.
+    #[error(transparent)]
+    Archive(#[from] ArchiveError),
+    /// A modelDescription.xml is missing, unreadable or invalid.
+    #[error(transparent)]
+    ModelDescription(#[from] ModelDescriptionError),
+    /// An FMU binary is missing, did not load, or did not instantiate.
+    #[error(transparent)]
+    Fmu(FmuError),
+    /// An .ssd, .ssp or .ssv could not be read.
+    #[error(transparent)]
+    Ssp(SspError),
     /// Not a .ssd, .ssp or .fmu.
     #[error("{}: not a .ssd, .ssp or .fmu file", path.display())]
     UnsupportedFile {
         /// The file.
         path: PathBuf,
     },
-    /// The zip archive (or one entry) is unreadable.
-    #[error("{}{}: not a readable zip archive: {message}", archive.display(), entry.as_ref().map(|e| format!(", entry `{e}`")).unwrap_or_default())]
-    Zip {
-        /// The archive.
-        archive: PathBuf,
-        /// The entry, if the error concerns one.
-        entry: Option<String>,
-        /// What the zip reader said.
+    /// An isolated unit (`--isolate`) could not be started or did not instantiate.
+    #[error("{message}")]
+    Isolation {
+        /// What went wrong (for an FMU that did not instantiate, its host's message, which
+        /// names the FMU and the component).
         message: String,
     },
-    /// An entry that would land outside the folder, or a symlink.
-    #[error("{}: entry `{entry}` refused: {reason}", archive.display())]
-    UnsafeEntry {
-        /// The archive.
-        archive: PathBuf,
-        /// Entry name as stored.
-        entry: String,
-        /// Why.
-        reason: String,
-    },
-    /// Too many entries or too many uncompressed bytes.
-    #[error("{}: refused: {message}", archive.display())]
-    ArchiveLimit {
-        /// The archive.
-        archive: PathBuf,
-        /// Which limit.
-        message: String,
-    },
-    /// Not well-formed XML, or over a size or depth limit.
-    #[error("{}: malformed XML: {message}", file.display())]
-    Xml {
-        /// The XML file.
-        file: PathBuf,
-        /// What the reader said.
-        message: String,
-    },
-    /// fmiVersion is not 2.0.
-    #[error("{}: {}", file.display(), match found { Some(v) => format!("fmiVersion=\"{v}\": mrsim imports FMI 2.0 only"), None => "attribute fmiVersion is missing (is this an FMI 2.0 modelDescription.xml?)".into() })]
-    FmiVersion {
-        /// The modelDescription.xml.
-        file: PathBuf,
-        /// The version found.
-        found: Option<String>,
-    },
-    /// A model description element is missing or has a bad value.
-    #[error("{}: {element}: {message}", file.display())]
-    ModelDescription {
-        /// The modelDescription.xml.
-        file: PathBuf,
-        /// Element (e.g. `ScalarVariable 3 \`x\``).
-        element: String,
-        /// What is wrong.
-        message: String,
-    },
-    /// No binary for this platform.
-    #[error("{}: no binary for this platform: {binary} is missing (the FMU has: {available})", fmu.display())]
-    MissingBinary {
-        /// The .fmu.
-        fmu: PathBuf,
-        /// Expected path inside the FMU.
-        binary: String,
-        /// What it has instead.
-        available: String,
-    },
-    /// The library did not load (missing dependency, wrong architecture...).
-    #[error("{}: cannot load {}: {message}", fmu.display(), library.display())]
-    Library {
-        /// The .fmu.
-        fmu: PathBuf,
-        /// The library.
-        library: PathBuf,
-        /// What the loader said.
-        message: String,
-    },
-    /// A required FMI function is not exported.
-    #[error("{}: required function {symbol} is missing: {message}", library.display())]
-    Symbol {
-        /// The library.
-        library: PathBuf,
-        /// The function.
-        symbol: &'static str,
-        /// What the loader said.
-        message: String,
-    },
-    /// fmi2Instantiate failed.
-    #[error("{}: component `{component}`: {message}", fmu.display())]
-    Instantiate {
-        /// The .fmu.
-        fmu: PathBuf,
-        /// The component.
-        component: String,
-        /// Why.
-        message: String,
-    },
-    /// A .ssd/.ssv element is missing, malformed or unsupported.
+/// A .ssd/.ssv element is missing, malformed or unsupported.
     #[error("{}: {element}: {message}", file.display())]
     Ssd {
         /// The .ssd (or .ssv).
@@ -256,29 +174,23 @@ pub enum LoadError {
         /// What is wrong.
         message: String,
     },
-    /// A `--param` text that is not `component.variable=value`.
-    #[error("--param `{text}`: {message}")]
-    BadOverride {
-        /// The text given.
-        text: String,
-        /// What is wrong.
-        message: String,
-    },
 }
 
-impl LoadError {
-    /// The same error naming `shown` instead of the file actually read (a temporary path).
-    pub(crate) fn rename_file(self, shown: &Path) -> Self {
-        match self {
-            Self::Io { source, .. } => Self::Io {
-                path: shown.to_path_buf(),
-                source,
-            },
-            Self::Xml { message, .. } => Self::Xml {
-                file: shown.to_path_buf(),
-                message,
-            },
-            other => other,
+impl From<FmuError> for LoadError {
+    fn from(e: FmuError) -> Self {
+        match e {
+            FmuError::Archive(e) => Self::Archive(e),
+            FmuError::ModelDescription(e) => Self::ModelDescription(e),
+            e => Self::Fmu(e),
+        }
+    }
+}
+
+impl From<SspError> for LoadError {
+    fn from(e: SspError) -> Self {
+        match e {
+            SspError::Archive(e) => Self::Archive(e),
+            e => Self::Ssp(e),
         }
     }
 }
@@ -295,45 +207,40 @@ pub struct ParamOverride {
     pub value: String,
 }
 
-impl FromStr for ParamOverride {
-    type Err = LoadError;
-
-    fn from_str(text: &str) -> Result<Self, LoadError> {
-        let bad = |message: &str| LoadError::BadOverride {
-            text: text.to_string(),
-            message: message.to_string(),
-        };
-        let (target, value) = text
-            .split_once('=')
-            .ok_or_else(|| bad("expected component.variable=value"))?;
-        let target = target.trim();
-        let (component, variable) = target
-            .split_once('.')
-            .ok_or_else(|| bad("expected component.variable=value (no `.` before `=`)"))?;
-        if component.is_empty() || variable.is_empty() {
-            return Err(bad("empty component or variable name"));
-        }
-        Ok(Self {
-            component: component.to_string(),
-            variable: variable.to_string(),
-            value: value.to_string(),
-        })
-    }
-}
-
 impl fmt::Display for ParamOverride {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         write!(f, "{}.{}={}", self.component, self.variable, self.value)
     }
 }
 
-/// Options of [`load_with`].
-#[derive(Debug, Clone, Default)]
-pub struct LoadOptions {
+/// How a component's [`Unit`] is made once the system is resolved: in this process over the
+/// FMU's library ([`InProcess`]), or in a process of its own (`--isolate`,
+/// [`crate::isolate::Isolated`]). Isolation is just another way to make a unit (libcosim's
+/// proxy model resolver); the loader's instantiate loop is the same for both.
+pub trait UnitFactory {
+    /// Whether units need the FMU libraries loaded in this process (checked before any unit
+    /// is made, so a missing symbol is a load error naming the library).
+    fn loads_libraries(&self) -> bool;
+    /// One instance for `component`.
+    fn instantiate(&self, component: &ComponentInfo) -> Result<Box<dyn Unit>, LoadError>;
+}
+
+/// Units in this process: [`FmuUnit`] over the FMU's library.
+#[derive(Debug, Clone, Copy, Default)]
+pub struct InProcess {
     /// Print fmi2OK-level FMU messages and turn the FMUs' debug logging on.
     pub verbose: bool,
-    /// Archive limits.
-    pub limits: Limits,
+}
+
+impl UnitFactory for InProcess {
+    fn loads_libraries(&self) -> bool {
+        true
+    }
+
+    fn instantiate(&self, component: &ComponentInfo) -> Result<Box<dyn Unit>, LoadError> {
+        let unit = FmuUnit::instantiate(&component.fmu, &component.name, self.verbose)?;
+        Ok(Box::new(unit))
+    }
 }
 
 /// What `mrsim info` shows about one component.
@@ -361,7 +268,9 @@ pub struct Validated {
     pub file: PathBuf,
 }
 
-/// A loaded system: instantiated; the runner sets `system.parameters` before initialisation.
+/// A loaded system: instantiated. The parameter values are resolved here (FMU start < .ssd
+/// < `--param`) into `system.components[..].parameters`, and set in one place: the runner,
+/// before initialisation.
 ///
 /// Drop order is field order: units (fmi2FreeInstance) first; each unit holds the `Arc<Fmu>`
 /// that owns its library and extraction folder, so those go last whatever the caller does.
@@ -388,24 +297,28 @@ impl fmt::Debug for Loaded {
     }
 }
 
-/// Loads and instantiates `path` (.ssd, .ssp or .fmu) with default options.
+/// Loads and instantiates `path` (.ssd, .ssp or .fmu) in this process, default limits.
 pub fn load(path: &Path, overrides: &[ParamOverride]) -> Result<Loaded, LoadError> {
-    load_with(path, overrides, &LoadOptions::default())
+    load_with(path, overrides, &Limits::default(), &InProcess::default())
 }
 
-/// Loads and instantiates `path` with `options`.
+/// Loads `path` and makes one unit per component with `factory`.
 pub fn load_with(
     path: &Path,
     overrides: &[ParamOverride],
-    options: &LoadOptions,
+    limits: &Limits,
+    factory: &dyn UnitFactory,
 ) -> Result<Loaded, LoadError> {
-    // Each ComponentInfo (and later each unit) holds its Arc<Fmu>.
-    let (v, _fmus) = resolve_file(path, overrides, options, true)?;
-    let mut units: Vec<Box<dyn Unit>> = Vec::with_capacity(v.components.len());
-    for info in &v.components {
-        let unit = FmuUnit::instantiate(&info.fmu, &info.name, options.verbose)?;
-        units.push(Box::new(unit));
-    }
+    // Each ComponentInfo (and later each in-process unit) holds its Arc<Fmu>.
+    let (v, _fmus, archive) = resolve_file(path, overrides, limits, factory.loads_libraries())?;
+    // An .ssp's FMU files live in its extraction folder: it stays until every unit is made
+    // (an isolated one opens its .fmu in its own process, and waits for the instance).
+    let units = v
+        .components
+        .iter()
+        .map(|c| factory.instantiate(c))
+        .collect::<Result<Vec<_>, _>>()?;
+    drop(archive);
     Ok(Loaded {
         units,
         system: v.system,
@@ -417,22 +330,25 @@ pub fn load_with(
 
 /// Parses and resolves `path` without loading any FMU binary (their presence is checked).
 pub fn validate(path: &Path, overrides: &[ParamOverride]) -> Result<Validated, LoadError> {
-    resolve_file(path, overrides, &LoadOptions::default(), false).map(|(v, _)| v)
+    resolve_file(path, overrides, &Limits::default(), false).map(|(v, ..)| v)
 }
+
+/// The FMUs opened, and an .ssp's extraction folder (`None` for a .ssd or .fmu).
+type Resolved = (Validated, Vec<Arc<Fmu>>, Option<ssp::SspArchive>);
 
 fn resolve_file(
     path: &Path,
     overrides: &[ParamOverride],
-    options: &LoadOptions,
+    limits: &Limits,
     load_binaries: bool,
-) -> Result<(Validated, Vec<Arc<Fmu>>), LoadError> {
+) -> Result<Resolved, LoadError> {
     let ext = path
         .extension()
         .map(|e| e.to_string_lossy().to_ascii_lowercase())
         .unwrap_or_default();
     match ext.as_str() {
         "fmu" => {
-            let mut fmu = Fmu::open(path, &options.limits)?;
+            let mut fmu = Fmu::open(path, limits)?;
             if load_binaries {
                 fmu.load_library()?;
             }
@@ -440,10 +356,13 @@ fn resolve_file(
             let de = md.default_experiment.clone().unwrap_or_default();
             let time = |x: Option<f64>, what: &str| -> Result<Option<Rational>, LoadError> {
                 x.map(|x| {
-                    Rational::from_f64(x, MAX_PERIOD_DEN).map_err(|e| LoadError::ModelDescription {
-                        file: path.join("modelDescription.xml"),
-                        element: "DefaultExperiment".into(),
-                        message: format!("{what}: {e}"),
+                    Rational::from_f64(x, MAX_PERIOD_DEN).map_err(|e| {
+                        ModelDescriptionError::Invalid {
+                            file: path.join("modelDescription.xml"),
+                            element: "DefaultExperiment".into(),
+                            message: format!("{what}: {e}"),
+                        }
+                        .into()
                     })
                 })
                 .transpose()
@@ -467,37 +386,36 @@ fn resolve_file(
                 parameters: Vec::new(),
             };
             let fmus = vec![Arc::new(fmu)];
-            resolve(&ssd, fmus, overrides)
+            resolve(&ssd, fmus, overrides).map(|(v, f)| (v, f, None))
         }
         "ssd" => {
             let ssd = ssp::read_ssd(path)?;
-            let fmus = open_fmus(&ssd, options, load_binaries)?;
-            resolve(&ssd, fmus, overrides)
+            let fmus = open_fmus(&ssd, limits, load_binaries)?;
+            resolve(&ssd, fmus, overrides).map(|(v, f)| (v, f, None))
         }
         "ssp" => {
-            // The archive's folder is only needed until its FMUs are extracted themselves.
-            let archive = ssp::read_ssp(path, &options.limits)?;
-            let fmus = open_fmus(&archive.ssd, options, load_binaries)?;
+            // In-process units need the archive's folder only until its FMUs are extracted
+            // themselves; isolated ones until each has opened its FMU (see `load_with`).
+            let archive = ssp::read_ssp(path, limits)?;
+            let fmus = open_fmus(&archive.ssd, limits, load_binaries)?;
             let mut ssd = archive.ssd.clone();
             ssd.file = path.to_path_buf();
-            let r = resolve(&ssd, fmus, overrides);
-            drop(archive);
-            r
+            resolve(&ssd, fmus, overrides).map(|(v, f)| (v, f, Some(archive)))
         }
         _ => Err(LoadError::UnsupportedFile {
             path: path.to_path_buf(),
         }),
     }
-    .map(|(mut v, f)| {
+    .map(|(mut v, f, a)| {
         v.file = path.to_path_buf();
-        (v, f)
+        (v, f, a)
     })
 }
 
 /// Opens every distinct FMU file once, in component order (one Arc per component).
 fn open_fmus(
     ssd: &Ssd,
-    options: &LoadOptions,
+    limits: &Limits,
     load_binaries: bool,
 ) -> Result<Vec<Arc<Fmu>>, LoadError> {
     let mut by_file: HashMap<PathBuf, Arc<Fmu>> = HashMap::new();
@@ -511,7 +429,7 @@ fn open_fmus(
         let fmu = match by_file.get(&key) {
             Some(f) => Arc::clone(f),
             None => {
-                let mut fmu = Fmu::open(&c.source_path, &options.limits)?;
+                let mut fmu = Fmu::open(&c.source_path, limits)?;
                 if load_binaries {
                     fmu.load_library()?;
                 }
@@ -850,7 +768,7 @@ fn resolve(
 
     let start_time = ssd.start_time.unwrap_or(Rational::integer(0));
     if let Some(stop) = ssd.stop_time
-        && stop_lt(stop, start_time)
+        && stop < start_time
     {
         return Err(LoadError::StopBeforeStart {
             file: file.clone(),
@@ -875,11 +793,6 @@ fn resolve(
         },
         fmus,
     ))
-}
-
-/// `a < b` for rationals (exact, via i128 cross-multiplication).
-fn stop_lt(a: Rational, b: Rational) -> bool {
-    (a.num() as i128) * (b.den() as i128) < (b.num() as i128) * (a.den() as i128)
 }
 
 /// `comp.var` -> (component index, var), trying every dot (component names may contain dots).

@@ -1,13 +1,14 @@
-//! One call from a system file to recorded columns in memory: what tests, benchmarks and
-//! other Rust programs use instead of the CLI (same loader, schedule and runner).
+//! One call from a system file to recorded columns in memory: a convenience over
+//! [`Simulation`] with the CLI's defaults (same loader, schedule and runner).
 
 use std::path::Path;
 
-use crate::load::{self, ParamOverride};
+use crate::load::ParamOverride;
 use crate::rational::Rational;
-use crate::recorder::{MemoryRecorder, select_signals};
-use crate::runner::{RunOptions, RunStats, Runner};
-use crate::schedule::{Algorithm, Schedule};
+use crate::recorder::MemoryRecorder;
+use crate::runner::RunStats;
+use crate::schedule::Algorithm;
+use crate::simulation::{Error, Simulation};
 
 /// What to run: defaults as the CLI (`--stop` from the file, output interval = shortest period).
 #[derive(Debug, Clone, Default)]
@@ -37,38 +38,28 @@ pub struct Simulated {
 }
 
 /// Loads `path` (.ssd, .ssp or .fmu), runs it and returns the recorded columns. On failure the
-/// message names the file and, for run errors, the component, FMI function and time.
-pub fn simulate(path: &Path, options: &SimulateOptions) -> Result<Simulated, String> {
-    let file = path.display();
-    let loaded = load::load(path, &options.params).map_err(|e| e.to_string())?;
-    let system = &loaded.system;
-    let stop = options
-        .stop
-        .or(system.stop_time)
-        .unwrap_or(Rational::integer(crate::cli::DEFAULT_STOP));
-    let interval = match options.output_interval {
-        Some(i) => i,
-        None => crate::cli::default_interval(system, stop)
-            .ok_or_else(|| format!("{file}: give an output interval"))?,
-    };
-    let schedule = Schedule::new(system, interval, stop, options.algorithm)
-        .map_err(|e| format!("{file}: {e}"))?;
-    let signals = select_signals(system, &options.signals).map_err(|e| format!("{file}: {e}"))?;
-    let mut results = MemoryRecorder::default();
-    let mut units = loaded.units;
-    let stats = Runner::new(system, &schedule, &signals)
-        .run(&mut units, &mut results, RunOptions::default())
-        .map_err(|e| format!("{file}: simulation failed: {e}"))?;
-    let mut warnings = loaded.warnings.clone();
-    warnings.extend(schedule.warnings.iter().cloned());
-    warnings.extend(stats.terminations.iter().map(|t| format!("{file}: {t}")));
-    if options.signals.is_empty()
-        && let Some(note) = crate::recorder::strings_left_out(system)
-    {
-        warnings.push(format!("{file}: {note}"));
+/// error names the file and, for run errors, the component, FMI function and time.
+pub fn simulate(path: &Path, options: &SimulateOptions) -> Result<Simulated, Error> {
+    let mut builder = Simulation::builder(path)
+        .algorithm(options.algorithm)
+        .signals(options.signals.iter().cloned());
+    if let Some(stop) = options.stop {
+        builder = builder.stop(stop);
     }
+    if let Some(interval) = options.output_interval {
+        builder = builder.output_interval(interval);
+    }
+    for p in &options.params {
+        builder = builder.param_override(p.clone());
+    }
+    let mut sim = builder.build()?;
+    let stats = sim.run()?;
+    let file = path.display();
+    let mut warnings = sim.warnings().to_vec();
+    warnings.extend(stats.terminations.iter().map(|t| format!("{file}: {t}")));
+    warnings.extend(sim.note().map(str::to_string));
     Ok(Simulated {
-        results,
+        results: sim.into_recorder()?,
         stats,
         warnings,
     })

@@ -20,11 +20,49 @@ use std::path::{Component as PathPart, Path, PathBuf};
 
 use tempfile::TempDir;
 
-use crate::fmu::extract::{self, Limits};
-use crate::fmu::model_description::{parse_xml, read_xml_file};
-use crate::load::LoadError;
+use crate::archive::{self, ArchiveError, Limits};
 use crate::rational::Rational;
 use crate::system::{Value, VarType};
+use crate::xml::{XmlError, parse_xml, read_xml_file};
+
+/// Why an .ssd, .ssp or .ssv could not be read. Every message names the file and the element.
+#[derive(Debug, thiserror::Error)]
+pub enum SspError {
+    /// The .ssp archive could not be extracted.
+    #[error(transparent)]
+    Archive(#[from] ArchiveError),
+    /// Unreadable, or not well-formed XML.
+    #[error(transparent)]
+    Xml(#[from] XmlError),
+    /// A folder could not be read.
+    #[error("{}: {source}", path.display())]
+    Io {
+        /// The file.
+        path: PathBuf,
+        /// The OS error.
+        source: std::io::Error,
+    },
+    /// A .ssd/.ssv element is missing, malformed or unsupported.
+    #[error("{}: {element}: {message}", file.display())]
+    Ssd {
+        /// The .ssd (or .ssv).
+        file: PathBuf,
+        /// The element.
+        element: String,
+        /// What is wrong.
+        message: String,
+    },
+    /// A rate annotation that is not a number.
+    #[error("{}: component `{component}`: {message}", file.display())]
+    BadPeriod {
+        /// The .ssd.
+        file: PathBuf,
+        /// The component.
+        component: String,
+        /// What is wrong.
+        message: String,
+    },
+}
 
 /// Annotation type of mrsim's exact rate.
 pub const RATE_ANNOTATION: &str = "org.delta-cosim.rate";
@@ -120,19 +158,19 @@ pub struct SspArchive {
 }
 
 /// Reads an .ssd file; FMU sources are resolved relative to its folder.
-pub fn read_ssd(path: &Path) -> Result<Ssd, LoadError> {
+pub fn read_ssd(path: &Path) -> Result<Ssd, SspError> {
     parse_ssd_file(path, path, None)
 }
 
 /// Extracts an .ssp (safely, with `limits`) and reads its SystemStructure.ssd; sources must
 /// stay inside the archive.
-pub fn read_ssp(path: &Path, limits: &Limits) -> Result<SspArchive, LoadError> {
-    let dir = extract::extract(path, limits)?;
+pub fn read_ssp(path: &Path, limits: &Limits) -> Result<SspArchive, SspError> {
+    let dir = archive::extract(path, limits)?;
     let mut ssd_path = dir.path().join(SSD_IN_SSP);
     if !ssd_path.is_file() {
         // Tolerated: a single .ssd of another name at the root.
         let found: Vec<PathBuf> = std::fs::read_dir(dir.path())
-            .map_err(|source| LoadError::Io {
+            .map_err(|source| SspError::Io {
                 path: path.to_path_buf(),
                 source,
             })?
@@ -142,7 +180,7 @@ pub fn read_ssp(path: &Path, limits: &Limits) -> Result<SspArchive, LoadError> {
         match found.as_slice() {
             [one] => ssd_path = one.clone(),
             _ => {
-                return Err(LoadError::Ssd {
+                return Err(SspError::Ssd {
                     file: path.to_path_buf(),
                     element: SSD_IN_SSP.into(),
                     message: format!(
@@ -163,7 +201,7 @@ pub fn read_ssp(path: &Path, limits: &Limits) -> Result<SspArchive, LoadError> {
 }
 
 /// Reads an external .ssv parameter set.
-pub fn read_ssv(path: &Path, shown: &Path, prefix: &str) -> Result<Vec<SsdParameter>, LoadError> {
+pub fn read_ssv(path: &Path, shown: &Path, prefix: &str) -> Result<Vec<SsdParameter>, SspError> {
     let xml = read_xml_file(path).map_err(|e| e.rename_file(shown))?;
     let set: raw::ParameterSet = parse_xml(&xml, shown)?;
     parameter_set(&set, shown, prefix, &format!("{}", shown.display()))
@@ -390,7 +428,7 @@ fn parse_ssd_file(
     path: &Path,
     shown: &Path,
     archive_root: Option<&Path>,
-) -> Result<Ssd, LoadError> {
+) -> Result<Ssd, SspError> {
     let xml = read_xml_file(path).map_err(|e| e.rename_file(shown))?;
     let raw: raw::Ssd = parse_xml(&xml, shown)?;
     let base = path.parent().unwrap_or(Path::new(".")).to_path_buf();
@@ -409,8 +447,8 @@ struct Cx<'a> {
 }
 
 impl Cx<'_> {
-    fn err(&self, element: impl Into<String>, message: impl Into<String>) -> LoadError {
-        LoadError::Ssd {
+    fn err(&self, element: impl Into<String>, message: impl Into<String>) -> SspError {
+        SspError::Ssd {
             file: self.shown.to_path_buf(),
             element: element.into(),
             message: message.into(),
@@ -418,7 +456,7 @@ impl Cx<'_> {
     }
 
     /// Resolves a file reference (relative URI or path) against the .ssd's folder.
-    fn resolve(&self, element: &str, reference: &str) -> Result<(PathBuf, PathBuf), LoadError> {
+    fn resolve(&self, element: &str, reference: &str) -> Result<(PathBuf, PathBuf), SspError> {
         let decoded = percent_decode(reference.trim())
             .ok_or_else(|| self.err(element, format!("`{reference}` is not a valid URI")))?;
         let mut s = decoded.as_str();
@@ -496,7 +534,7 @@ fn percent_decode(s: &str) -> Option<String> {
     String::from_utf8(out).ok()
 }
 
-fn time_attr(cx: &Cx<'_>, attr: &str, v: &Option<String>) -> Result<Option<Rational>, LoadError> {
+fn time_attr(cx: &Cx<'_>, attr: &str, v: &Option<String>) -> Result<Option<Rational>, SspError> {
     v.as_deref()
         .map(|s| {
             Rational::parse(s).map_err(|e| cx.err("ssd:DefaultExperiment", format!("{attr}: {e}")))
@@ -504,7 +542,7 @@ fn time_attr(cx: &Cx<'_>, attr: &str, v: &Option<String>) -> Result<Option<Ratio
         .transpose()
 }
 
-fn convert(raw: raw::Ssd, path: &Path, cx: &Cx<'_>) -> Result<Ssd, LoadError> {
+fn convert(raw: raw::Ssd, path: &Path, cx: &Cx<'_>) -> Result<Ssd, SspError> {
     let root = "ssd:SystemStructureDescription";
     let system = raw
         .system
@@ -586,7 +624,7 @@ fn convert(raw: raw::Ssd, path: &Path, cx: &Cx<'_>) -> Result<Ssd, LoadError> {
     })
 }
 
-fn convert_component(cx: &Cx<'_>, i: usize, c: raw::Component) -> Result<SsdComponent, LoadError> {
+fn convert_component(cx: &Cx<'_>, i: usize, c: raw::Component) -> Result<SsdComponent, SspError> {
     let name = c.name.ok_or_else(|| {
         cx.err(
             format!("ssd:Component {}", i + 1),
@@ -647,7 +685,7 @@ fn convert_component(cx: &Cx<'_>, i: usize, c: raw::Component) -> Result<SsdComp
                 if let Some(text) = a.rate.and_then(|r| r.period)
                     && rate.is_none()
                 {
-                    let p = Rational::parse(&text).map_err(|e| LoadError::BadPeriod {
+                    let p = Rational::parse(&text).map_err(|e| SspError::BadPeriod {
                         file: cx.shown.to_path_buf(),
                         component: name.clone(),
                         message: format!("dc:Rate period: {e}"),
@@ -664,7 +702,7 @@ fn convert_component(cx: &Cx<'_>, i: usize, c: raw::Component) -> Result<SsdComp
                         .parse::<f64>()
                         .ok()
                         .filter(|v| v.is_finite())
-                        .ok_or_else(|| LoadError::BadPeriod {
+                        .ok_or_else(|| SspError::BadPeriod {
                             file: cx.shown.to_path_buf(),
                             component: name.clone(),
                             message: format!("osp:StepSizeHint value `{text}` is not a number"),
@@ -691,7 +729,7 @@ fn bindings(
     cx: &Cx<'_>,
     owner: &str,
     pb: Option<raw::ParameterBindings>,
-) -> Result<Vec<SsdParameter>, LoadError> {
+) -> Result<Vec<SsdParameter>, SspError> {
     let mut out = Vec::new();
     for (k, b) in pb
         .map(|p| p.bindings)
@@ -734,8 +772,8 @@ fn parameter_set(
     file: &Path,
     prefix: &str,
     origin: &str,
-) -> Result<Vec<SsdParameter>, LoadError> {
-    let err = |element: String, message: String| LoadError::Ssd {
+) -> Result<Vec<SsdParameter>, SspError> {
+    let err = |element: String, message: String| SspError::Ssd {
         file: file.to_path_buf(),
         element,
         message,

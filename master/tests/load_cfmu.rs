@@ -8,6 +8,7 @@ mod util;
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
+use mrsim::fmu::FmuError;
 use mrsim::load::{LoadError, load};
 use mrsim::unit::Status;
 use util::*;
@@ -237,7 +238,7 @@ fn instantiate_null_names_component_and_message() {
     let e = load(&two(d.path(), &fmu, ["ok", "refuse"]), &[]).expect_err("NULL");
     println!("{e}");
     assert!(
-        matches!(&e, LoadError::Instantiate { component, .. } if component == "refuse"),
+        matches!(&e, LoadError::Fmu(FmuError::Instantiate { component, .. }) if component == "refuse"),
         "{e:?}"
     );
     let s = e.to_string();
@@ -260,10 +261,10 @@ fn missing_symbol_is_named() {
     assert!(
         matches!(
             e,
-            LoadError::Symbol {
+            LoadError::Fmu(FmuError::Symbol {
                 symbol: "fmi2DoStep",
                 ..
-            }
+            })
         ),
         "{e:?}"
     );

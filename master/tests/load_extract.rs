@@ -6,7 +6,7 @@ mod util;
 
 use std::path::Path;
 
-use mrsim::fmu::extract::{Limits, extract};
+use mrsim::archive::{ArchiveError, Limits, extract};
 use mrsim::load::{LoadError, validate};
 use util::*;
 
@@ -40,7 +40,7 @@ fn refused(archive: &Path, limits: &Limits) -> LoadError {
         e.to_string().contains(&archive.display().to_string()),
         "names the archive: {e}"
     );
-    e
+    LoadError::Archive(e)
 }
 
 #[test]
@@ -56,7 +56,7 @@ fn dotdot_entry() {
     );
     let e = refused(&z, &Limits::default());
     assert!(
-        matches!(&e, LoadError::UnsafeEntry { entry, .. } if entry == "resources/../../escaped"),
+        matches!(&e, LoadError::Archive(ArchiveError::UnsafeEntry { entry, .. }) if entry == "resources/../../escaped"),
         "{e:?}"
     );
     assert!(!d.path().join("escaped").exists());
@@ -110,7 +110,7 @@ fn oversize_total_checked_while_streaming() {
         max_entries: 100,
     };
     let e = refused(&z, &limits);
-    assert!(matches!(e, LoadError::ArchiveLimit { .. }), "{e:?}");
+    assert!(matches!(e, LoadError::Archive(ArchiveError::Limit { .. })), "{e:?}");
     assert!(e.to_string().contains("b.bin"), "{e}");
     // Under the limit it extracts.
     let ok = extract(
@@ -151,7 +151,7 @@ fn not_a_zip_and_missing_model_description() {
     std::fs::write(&z, "hello").expect("write");
     let e = validate(&z, &[]).expect_err("not a zip");
     println!("{e}");
-    assert!(matches!(e, LoadError::Zip { .. }), "{e:?}");
+    assert!(matches!(e, LoadError::Archive(ArchiveError::Zip { .. })), "{e:?}");
 
     let z = d.path().join("empty.fmu");
     write_zip(&z, &[("resources/a.txt", Entry::File(b"x"))]);
@@ -161,7 +161,7 @@ fn not_a_zip_and_missing_model_description() {
 
     let e = validate(&d.path().join("absent.fmu"), &[]).expect_err("absent");
     println!("{e}");
-    assert!(matches!(e, LoadError::Io { .. }));
+    assert!(matches!(e, LoadError::Archive(ArchiveError::Io { .. })));
 }
 
 #[test]

@@ -7,6 +7,7 @@ mod util;
 
 use std::path::{Path, PathBuf};
 
+use mrsim::fmu::FmuError;
 use mrsim::load::{LoadError, ParamOverride, Validated, validate};
 use mrsim::rational::Rational;
 use mrsim::system::{Rate, Value};
@@ -360,7 +361,7 @@ fn missing_binary_and_unloadable_binary() {
     validate(&m, &[]).expect("validate does not load binaries");
     let e = mrsim::load::load(&m, &[]).expect_err("empty .so");
     println!("{e}");
-    assert!(matches!(e, LoadError::Library { .. }), "{e:?}");
+    assert!(matches!(e, LoadError::Fmu(FmuError::Library { .. })), "{e:?}");
     assert!(e.to_string().contains("m.so"));
     let _ = path(&m);
 }

@@ -6,12 +6,11 @@ mod util;
 
 use std::path::Path;
 
-use mrsim::fmu::model_description::{Causality, ModelDescription};
-use mrsim::load::LoadError;
+use mrsim::fmu::model_description::{Causality, ModelDescription, ModelDescriptionError};
 use mrsim::rational::Rational;
 use mrsim::system::VarType;
 
-fn parse(xml: &str) -> Result<ModelDescription, LoadError> {
+fn parse(xml: &str) -> Result<ModelDescription, ModelDescriptionError> {
     ModelDescription::parse(xml, Path::new("test/modelDescription.xml"))
 }
 

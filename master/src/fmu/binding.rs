@@ -22,7 +22,7 @@ use std::sync::{Arc, Mutex};
 use fmi_sys::fmi2 as sys;
 
 use super::Fmu;
-use crate::load::LoadError;
+use super::FmuError;
 use crate::unit::{Status, Stepped, Unit, UnitError};
 
 /// `Option<F>` (bindgen's function-pointer typedefs) -> `F`.
@@ -47,9 +47,9 @@ macro_rules! functions {
         }
 
         impl Fns {
-            fn lookup(b: &sys::Fmi2Binding, library: &Path) -> Result<Self, LoadError> {
+            fn lookup(b: &sys::Fmi2Binding, library: &Path) -> Result<Self, FmuError> {
                 Ok(Self {
-                    $($name: *b.$name.as_ref().map_err(|e| LoadError::Symbol {
+                    $($name: *b.$name.as_ref().map_err(|e| FmuError::Symbol {
                         library: library.to_path_buf(),
                         symbol: stringify!($name),
                         message: e.to_string(),
@@ -96,10 +96,10 @@ pub struct Library {
 impl Library {
     /// dlopens `binary` (inside the FMU `fmu`; `shown` names it in errors) and looks up every
     /// function mrsim calls.
-    pub(crate) fn load(binary: &Path, shown: &Path, fmu: &Path) -> Result<Self, LoadError> {
+    pub(crate) fn load(binary: &Path, shown: &Path, fmu: &Path) -> Result<Self, FmuError> {
         // SAFETY: loading a library runs its initialisers; that is what importing an FMU means.
         // The path is a regular file inside our own extraction folder.
-        let binding = unsafe { sys::Fmi2Binding::new(binary) }.map_err(|e| LoadError::Library {
+        let binding = unsafe { sys::Fmi2Binding::new(binary) }.map_err(|e| FmuError::Library {
             fmu: fmu.to_path_buf(),
             library: shown.to_path_buf(),
             message: e.to_string(),
@@ -287,8 +287,8 @@ pub struct FmuUnit {
 
 impl FmuUnit {
     /// fmi2Instantiate (Co-Simulation, not visible; debug logging on when `verbose`).
-    pub fn instantiate(fmu: &Arc<Fmu>, component: &str, verbose: bool) -> Result<Self, LoadError> {
-        let inst_err = |message: String| LoadError::Instantiate {
+    pub fn instantiate(fmu: &Arc<Fmu>, component: &str, verbose: bool) -> Result<Self, FmuError> {
+        let inst_err = |message: String| FmuError::Instantiate {
             fmu: fmu.path.clone(),
             component: component.to_string(),
             message,

@@ -1,4 +1,4 @@
-//! FMU import: safe extraction, a tolerant modelDescription reader, the binary through
+//! FMU import: extraction (through [`crate::archive`]), a tolerant modelDescription reader, the binary through
 //! fmi-sys's `Fmi2Binding`, mrsim's own logger, and [`FmuUnit`], the [`crate::unit::Unit`] over
 //! a real FMI 2.0 Co-Simulation instance.
 //!
@@ -6,8 +6,7 @@
 //! `Arc` between the components that instantiate it; so the folder and the library outlive
 //! every instance whatever order the caller drops things in.
 
-pub mod binding;
-pub mod extract;
+mod binding;
 pub mod model_description;
 
 use std::path::{Path, PathBuf};
@@ -15,11 +14,61 @@ use std::path::{Path, PathBuf};
 use tempfile::TempDir;
 
 pub use binding::FmuUnit;
-pub use extract::Limits;
-pub use model_description::ModelDescription;
+pub use model_description::{ModelDescription, ModelDescriptionError};
 
-use crate::load::LoadError;
+use crate::archive::{self, ArchiveError, Limits};
 use binding::Library;
+
+/// Why an FMU could not be opened, loaded or instantiated. Every message names the .fmu.
+#[derive(Debug, thiserror::Error)]
+pub enum FmuError {
+    /// The archive could not be extracted.
+    #[error(transparent)]
+    Archive(#[from] ArchiveError),
+    /// Its modelDescription.xml is missing, unreadable or invalid.
+    #[error(transparent)]
+    ModelDescription(#[from] ModelDescriptionError),
+    /// No binary for this platform.
+    #[error("{}: no binary for this platform: {binary} is missing (the FMU has: {available})", fmu.display())]
+    MissingBinary {
+        /// The .fmu.
+        fmu: PathBuf,
+        /// Expected path inside the FMU.
+        binary: String,
+        /// What it has instead.
+        available: String,
+    },
+    /// The library did not load (missing dependency, wrong architecture...).
+    #[error("{}: cannot load {}: {message}", fmu.display(), library.display())]
+    Library {
+        /// The .fmu.
+        fmu: PathBuf,
+        /// The library.
+        library: PathBuf,
+        /// What the loader said.
+        message: String,
+    },
+    /// A required FMI function is not exported.
+    #[error("{}: required function {symbol} is missing: {message}", library.display())]
+    Symbol {
+        /// The library.
+        library: PathBuf,
+        /// The function.
+        symbol: &'static str,
+        /// What the loader said.
+        message: String,
+    },
+    /// fmi2Instantiate failed.
+    #[error("{}: component `{component}`: {message}", fmu.display())]
+    Instantiate {
+        /// The .fmu.
+        fmu: PathBuf,
+        /// The component.
+        component: String,
+        /// Why.
+        message: String,
+    },
+}
 
 /// `binaries/<platform>` folder and library extension of the running platform (FMI 2.0 §2.4).
 pub const PLATFORM: (&str, &str) = if cfg!(all(target_os = "linux", target_arch = "x86_64")) {
@@ -62,19 +111,21 @@ impl std::fmt::Debug for Fmu {
 impl Fmu {
     /// Extracts `path` and reads its model description; checks that the binary for this
     /// platform is present (without loading it).
-    pub fn open(path: &Path, limits: &Limits) -> Result<Self, LoadError> {
-        let dir = extract::extract(path, limits)?;
+    pub fn open(path: &Path, limits: &Limits) -> Result<Self, FmuError> {
+        let dir = archive::extract(path, limits)?;
         let md_path = model_description::path_in(dir.path());
         if !md_path.is_file() {
-            return Err(LoadError::ModelDescription {
+            return Err(ModelDescriptionError::Invalid {
                 file: path.to_path_buf(),
                 element: "modelDescription.xml".into(),
                 message: "the archive has no modelDescription.xml at its root".into(),
-            });
+            }
+            .into());
         }
         // Errors name the .fmu and the file inside it, not the temporary folder.
         let shown = path.join("modelDescription.xml");
-        let xml = model_description::read_xml_file(&md_path).map_err(|e| e.rename_file(&shown))?;
+        let xml = crate::xml::read_xml_file(&md_path)
+            .map_err(|e| ModelDescriptionError::from(e.rename_file(&shown)))?;
         let model = ModelDescription::parse(&xml, &shown)?;
         let fmu = Self {
             library: None,
@@ -92,7 +143,7 @@ impl Fmu {
     }
 
     /// `binaries/<platform>/<modelIdentifier>.<ext>`, or an error listing what the FMU has.
-    pub fn binary_path(&self) -> Result<PathBuf, LoadError> {
+    pub fn binary_path(&self) -> Result<PathBuf, FmuError> {
         let (platform, ext) = PLATFORM;
         let rel = format!(
             "binaries/{platform}/{}.{ext}",
@@ -110,7 +161,7 @@ impl Fmu {
             })
             .unwrap_or_default();
         have.sort();
-        Err(LoadError::MissingBinary {
+        Err(FmuError::MissingBinary {
             fmu: self.path.clone(),
             binary: rel,
             available: if have.is_empty() {
@@ -122,7 +173,7 @@ impl Fmu {
     }
 
     /// Loads the library (once) and checks every function mrsim calls.
-    pub fn load_library(&mut self) -> Result<(), LoadError> {
+    pub fn load_library(&mut self) -> Result<(), FmuError> {
         if self.library.is_none() {
             let bin = self.binary_path()?;
             // Errors name the library as a path inside the .fmu, not the temporary folder.
@@ -130,20 +181,20 @@ impl Fmu {
                 .path
                 .join(bin.strip_prefix(self.dir.path()).unwrap_or(&bin));
             let lib = Library::load(&bin, &shown, &self.path).map_err(|e| match e {
-                LoadError::Library {
+                FmuError::Library {
                     fmu,
                     library,
                     message,
-                } => LoadError::Library {
+                } => FmuError::Library {
                     message: message.replace(&*bin.to_string_lossy(), &library.to_string_lossy()),
                     fmu,
                     library,
                 },
-                LoadError::Symbol {
+                FmuError::Symbol {
                     library,
                     symbol,
                     message,
-                } => LoadError::Symbol {
+                } => FmuError::Symbol {
                     message: message.replace(&*bin.to_string_lossy(), &library.to_string_lossy()),
                     library,
                     symbol,

@@ -9,17 +9,35 @@
 use std::collections::HashMap;
 use std::path::{Path, PathBuf};
 
-use serde::Deserialize;
-
-use crate::load::LoadError;
 use crate::rational::Rational;
 use crate::system::VarType;
+use crate::xml::{XmlError, parse_xml, read_xml_file};
 
-/// Largest modelDescription.xml / .ssd / .ssv mrsim reads.
-pub(crate) const MAX_XML_BYTES: u64 = 64 << 20;
-/// Deepest element nesting accepted (the formats need fewer than 10; deep nesting makes the
-/// XML reader slow, up to minutes).
-pub(crate) const MAX_XML_DEPTH: usize = 64;
+/// Why a modelDescription.xml could not be read. Every message names the file and the element.
+#[derive(Debug, thiserror::Error)]
+pub enum ModelDescriptionError {
+    /// Unreadable, or not well-formed XML.
+    #[error(transparent)]
+    Xml(#[from] XmlError),
+    /// fmiVersion is not 2.0.
+    #[error("{}: {}", file.display(), match found { Some(v) => format!("fmiVersion=\"{v}\": mrsim imports FMI 2.0 only"), None => "attribute fmiVersion is missing (is this an FMI 2.0 modelDescription.xml?)".into() })]
+    FmiVersion {
+        /// The modelDescription.xml.
+        file: PathBuf,
+        /// The version found.
+        found: Option<String>,
+    },
+    /// An element is missing or has a bad value.
+    #[error("{}: {element}: {message}", file.display())]
+    Invalid {
+        /// The modelDescription.xml.
+        file: PathBuf,
+        /// Element (e.g. `ScalarVariable 3 \`x\``).
+        element: String,
+        /// What is wrong.
+        message: String,
+    },
+}
 
 /// FMI 2.0 causality.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -169,114 +187,16 @@ impl ModelDescription {
     }
 
     /// Reads and parses `path`.
-    pub fn read(path: &Path) -> Result<Self, LoadError> {
+    pub fn read(path: &Path) -> Result<Self, ModelDescriptionError> {
         let xml = read_xml_file(path)?;
         Self::parse(&xml, path)
     }
 
     /// Parses the text of a modelDescription.xml; `file` names it in errors.
-    pub fn parse(xml: &str, file: &Path) -> Result<Self, LoadError> {
+    pub fn parse(xml: &str, file: &Path) -> Result<Self, ModelDescriptionError> {
         let raw: raw::Md = parse_xml(xml, file)?;
         convert(raw, file)
     }
-}
-
-/// Reads an XML file with the size limit.
-pub(crate) fn read_xml_file(path: &Path) -> Result<String, LoadError> {
-    let io = |source| LoadError::Io {
-        path: path.to_path_buf(),
-        source,
-    };
-    let len = std::fs::metadata(path).map_err(io)?.len();
-    if len > MAX_XML_BYTES {
-        return Err(LoadError::Xml {
-            file: path.to_path_buf(),
-            message: format!("{len} bytes, more than the limit of {MAX_XML_BYTES}"),
-        });
-    }
-    let bytes = std::fs::read(path).map_err(io)?;
-    String::from_utf8(bytes).map_err(|e| LoadError::Xml {
-        file: path.to_path_buf(),
-        message: format!("not UTF-8: {e}"),
-    })
-}
-
-/// serde_xml_rs with the settings every mrsim reader needs, after a depth check.
-pub(crate) fn parse_xml<T: for<'de> Deserialize<'de>>(
-    xml: &str,
-    file: &Path,
-) -> Result<T, LoadError> {
-    let err = |message: String| LoadError::Xml {
-        file: file.to_path_buf(),
-        message,
-    };
-    let depth = max_depth(xml);
-    if depth > MAX_XML_DEPTH {
-        return Err(err(format!(
-            "elements nested {depth} deep, more than the limit of {MAX_XML_DEPTH}"
-        )));
-    }
-    serde_xml_rs::SerdeXml::new()
-        .overlapping_sequences(true)
-        .from_str(xml)
-        .map_err(|e| err(e.to_string()))
-}
-
-/// Upper bound of the element nesting depth, by a linear scan (comments, CDATA, processing
-/// instructions, declarations and quoted attribute values are skipped). Only a guard: the XML
-/// reader does the real parsing.
-fn max_depth(xml: &str) -> usize {
-    let b = xml.as_bytes();
-    let (mut i, mut depth, mut max) = (0usize, 0usize, 0usize);
-    let find = |from: usize, pat: &[u8]| -> usize {
-        b.get(from..)
-            .and_then(|s| s.windows(pat.len()).position(|w| w == pat))
-            .map_or(b.len(), |p| from + p + pat.len())
-    };
-    while i < b.len() {
-        if b[i] != b'<' {
-            i += 1;
-            continue;
-        }
-        let rest = &b[i..];
-        if rest.starts_with(b"<!--") {
-            i = find(i + 4, b"-->");
-        } else if rest.starts_with(b"<![CDATA[") {
-            i = find(i + 9, b"]]>");
-        } else if rest.starts_with(b"<?") {
-            i = find(i + 2, b"?>");
-        } else if rest.starts_with(b"<!") {
-            i = find(i + 2, b">");
-        } else if rest.starts_with(b"</") {
-            depth = depth.saturating_sub(1);
-            i = find(i + 2, b">");
-        } else {
-            // Start tag: find its end outside quotes; `/>` closes it at once.
-            let mut j = i + 1;
-            let mut quote = None;
-            let mut self_closing = false;
-            while j < b.len() {
-                let c = b[j];
-                match quote {
-                    Some(q) if c == q => quote = None,
-                    Some(_) => {}
-                    None if c == b'"' || c == b'\'' => quote = Some(c),
-                    None if c == b'>' => {
-                        self_closing = j > i && b[j - 1] == b'/';
-                        break;
-                    }
-                    None => {}
-                }
-                j += 1;
-            }
-            if !self_closing {
-                depth += 1;
-                max = max.max(depth);
-            }
-            i = j + 1;
-        }
-    }
-    max
 }
 
 /// The raw document, all attributes as text (`@` prefix: serde-xml-rs 0.8 attribute keys).
@@ -466,15 +386,15 @@ struct Ctx<'a> {
 }
 
 impl Ctx<'_> {
-    fn err(&self, element: impl Into<String>, message: impl Into<String>) -> LoadError {
-        LoadError::ModelDescription {
+    fn err(&self, element: impl Into<String>, message: impl Into<String>) -> ModelDescriptionError {
+        ModelDescriptionError::Invalid {
             file: self.file.to_path_buf(),
             element: element.into(),
             message: message.into(),
         }
     }
 
-    fn bool_attr(&self, element: &str, attr: &str, v: &Option<String>) -> Result<bool, LoadError> {
+    fn bool_attr(&self, element: &str, attr: &str, v: &Option<String>) -> Result<bool, ModelDescriptionError> {
         match v.as_deref().map(str::trim) {
             None => Ok(false),
             Some("true" | "1") => Ok(true),
@@ -491,7 +411,7 @@ impl Ctx<'_> {
         element: &str,
         attr: &str,
         v: &Option<String>,
-    ) -> Result<Option<f64>, LoadError> {
+    ) -> Result<Option<f64>, ModelDescriptionError> {
         v.as_deref()
             .map(|s| {
                 s.trim()
@@ -506,15 +426,15 @@ impl Ctx<'_> {
     }
 }
 
-fn convert(raw: raw::Md, file: &Path) -> Result<ModelDescription, LoadError> {
+fn convert(raw: raw::Md, file: &Path) -> Result<ModelDescription, ModelDescriptionError> {
     let cx = Ctx { file };
     let root = "fmiModelDescription";
-    let fmi_version = raw.fmi_version.ok_or_else(|| LoadError::FmiVersion {
+    let fmi_version = raw.fmi_version.ok_or_else(|| ModelDescriptionError::FmiVersion {
         file: file.to_path_buf(),
         found: None,
     })?;
     if !(fmi_version.trim() == "2.0" || fmi_version.trim().starts_with("2.0.")) {
-        return Err(LoadError::FmiVersion {
+        return Err(ModelDescriptionError::FmiVersion {
             file: file.to_path_buf(),
             found: Some(fmi_version),
         });
@@ -598,7 +518,7 @@ fn convert(raw: raw::Md, file: &Path) -> Result<ModelDescription, LoadError> {
         .default_experiment
         .map(|d| {
             let e = "DefaultExperiment";
-            Ok::<_, LoadError>(DefaultExperiment {
+            Ok::<_, ModelDescriptionError>(DefaultExperiment {
                 start_time: cx.f64_attr(e, "startTime", &d.start_time)?,
                 stop_time: cx.f64_attr(e, "stopTime", &d.stop_time)?,
                 tolerance: cx.f64_attr(e, "tolerance", &d.tolerance)?,
@@ -633,7 +553,7 @@ fn convert(raw: raw::Md, file: &Path) -> Result<ModelDescription, LoadError> {
         .enumerate()
     {
         let el = format!("ModelStructure/Outputs/Unknown {}", k + 1);
-        let index_in_range = |s: &str, what: &str| -> Result<usize, LoadError> {
+        let index_in_range = |s: &str, what: &str| -> Result<usize, ModelDescriptionError> {
             match s.trim().parse::<usize>() {
                 Ok(i) if (1..=n).contains(&i) => Ok(i - 1),
                 _ => Err(cx.err(
@@ -719,7 +639,7 @@ fn convert_variable(
     i: usize,
     v: raw::ScalarVariable,
     type_units: &HashMap<String, String>,
-) -> Result<ScalarVariable, LoadError> {
+) -> Result<ScalarVariable, ModelDescriptionError> {
     let name = v.name.ok_or_else(|| {
         cx.err(
             format!("ScalarVariable {}", i + 1),
@@ -799,17 +719,4 @@ fn convert_variable(
 /// Path of `modelDescription.xml` in an extracted FMU.
 pub(crate) fn path_in(dir: &Path) -> PathBuf {
     dir.join("modelDescription.xml")
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn depth_guard() {
-        assert_eq!(max_depth("<a><b/><c x='>'><d></d></c></a>"), 3);
-        assert_eq!(max_depth("<?xml version='1.0'?><!-- <x><y> --><a/>"), 0);
-        let deep = format!("{}{}", "<a>".repeat(1000), "</a>".repeat(1000));
-        assert!(parse_xml::<raw::Md>(&deep, Path::new("m.xml")).is_err());
-    }
 }

@@ -353,6 +353,30 @@ impl Recorder for MemoryRecorder {
     }
 }
 
+impl<R: Recorder + ?Sized> Recorder for Box<R> {
+    fn start(&mut self, signals: &[Signal]) -> Result<(), RecordError> {
+        (**self).start(signals)
+    }
+    fn sample(&mut self, time: f64, values: &[f64], strings: &[String]) -> Result<(), RecordError> {
+        (**self).sample(time, values, strings)
+    }
+    fn finish(&mut self) -> Result<(), RecordError> {
+        (**self).finish()
+    }
+}
+
+impl<R: Recorder + ?Sized> Recorder for &mut R {
+    fn start(&mut self, signals: &[Signal]) -> Result<(), RecordError> {
+        (**self).start(signals)
+    }
+    fn sample(&mut self, time: f64, values: &[f64], strings: &[String]) -> Result<(), RecordError> {
+        (**self).sample(time, values, strings)
+    }
+    fn finish(&mut self) -> Result<(), RecordError> {
+        (**self).finish()
+    }
+}
+
 /// Sends every call to two recorders (a CSV file and memory for the plot); both are always
 /// finished, the first error is returned.
 pub struct Tee<'a>(pub &'a mut dyn Recorder, pub &'a mut dyn Recorder);

@@ -14,7 +14,7 @@
 //! - a continuous component (jacobi), on the base grid (gcd of the periods, or the output
 //!   interval when nothing is periodic) and at the stop.
 
-use crate::rational::Rational;
+use crate::rational::{Rational, gcd_i128};
 use crate::system::{Rate, System};
 
 /// Which co-simulation algorithm the runner uses.
@@ -184,20 +184,10 @@ pub struct Schedule {
 /// The largest power of two below which every integer is an exact f64.
 const EXACT_INT: i128 = 1 << 53;
 
-fn gcd_u64(mut a: u64, mut b: u64) -> u64 {
-    while b != 0 {
-        (a, b) = (b, a % b);
-    }
-    a
-}
-
-fn gcd_i128(mut a: i128, mut b: i128) -> i128 {
-    a = a.abs();
-    b = b.abs();
-    while b != 0 {
-        (a, b) = (b, a % b);
-    }
-    a
+/// gcd of two tick counts (through the one integer gcd, [`gcd_i128`]).
+fn gcd_u64(a: u64, b: u64) -> u64 {
+    // The gcd of two u64 is at most the larger of them, so it fits.
+    gcd_i128(i128::from(a), i128::from(b)) as u64
 }
 
 /// `x / tick` as a non-negative tick count, or an overflow error naming `what`.
@@ -220,7 +210,7 @@ impl Schedule {
         algorithm: Algorithm,
     ) -> Result<Self, ScheduleError> {
         let start = system.start_time;
-        if stop.num() as i128 * start.den() as i128 <= start.num() as i128 * stop.den() as i128 {
+        if stop <= start {
             return Err(ScheduleError::StopNotAfterStart { start, stop });
         }
         if output_interval.num() <= 0 {
@@ -266,11 +256,10 @@ impl Schedule {
         }
         let hyperperiod = match hyper {
             Some(h) => Some(
-                Rational::new(
-                    i64::try_from(h as i128 * tick.num() as i128).map_err(|_| overflow())?,
-                    tick.den(),
-                )
-                .map_err(|_| overflow())?,
+                i64::try_from(h)
+                    .ok()
+                    .and_then(|h| tick.checked_mul(Rational::integer(h)))
+                    .ok_or_else(overflow)?,
             ),
             None => None,
         };

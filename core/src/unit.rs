@@ -5,6 +5,8 @@
 
 use std::fmt;
 
+use crate::system::{Value, VarType};
+
 /// Worst FMI status a call returned, as the runner sees it.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Status {
@@ -93,4 +95,43 @@ pub trait Unit {
     fn do_step(&mut self, t: f64, h: f64) -> Result<Stepped, UnitError>;
     /// fmi2Terminate.
     fn terminate(&mut self) -> Result<(), UnitError>;
+
+    /// One variable of type `ty` through the typed getter.
+    fn get_value(&mut self, vr: u32, ty: VarType) -> Result<Value, UnitError> {
+        let vr = [vr];
+        Ok(match ty {
+            VarType::Real => {
+                let mut v = [0.0];
+                self.get_real(&vr, &mut v)?;
+                Value::Real(v[0])
+            }
+            VarType::Integer => {
+                let mut v = [0];
+                self.get_integer(&vr, &mut v)?;
+                Value::Integer(v[0])
+            }
+            VarType::Boolean => {
+                let mut v = [false];
+                self.get_boolean(&vr, &mut v)?;
+                Value::Boolean(v[0])
+            }
+            VarType::String => {
+                let mut v = [String::new()];
+                self.get_string(&vr, &mut v)?;
+                let [v] = v;
+                Value::String(v)
+            }
+        })
+    }
+
+    /// One variable through the setter of `value`'s type.
+    fn set_value(&mut self, vr: u32, value: &Value) -> Result<(), UnitError> {
+        let vr = [vr];
+        match value {
+            Value::Real(v) => self.set_real(&vr, &[*v]),
+            Value::Integer(v) => self.set_integer(&vr, &[*v]),
+            Value::Boolean(v) => self.set_boolean(&vr, &[*v]),
+            Value::String(v) => self.set_string(&vr, &[v.as_str()]),
+        }
+    }
 }

@@ -54,6 +54,59 @@ pub enum Value {
     String(String),
 }
 
+impl Value {
+    /// The type of the value.
+    pub fn ty(&self) -> VarType {
+        match self {
+            Self::Real(_) => VarType::Real,
+            Self::Integer(_) => VarType::Integer,
+            Self::Boolean(_) => VarType::Boolean,
+            Self::String(_) => VarType::String,
+        }
+    }
+}
+
+impl From<f64> for Value {
+    fn from(v: f64) -> Self {
+        Self::Real(v)
+    }
+}
+
+impl From<i32> for Value {
+    fn from(v: i32) -> Self {
+        Self::Integer(v)
+    }
+}
+
+impl From<bool> for Value {
+    fn from(v: bool) -> Self {
+        Self::Boolean(v)
+    }
+}
+
+impl From<&str> for Value {
+    fn from(v: &str) -> Self {
+        Self::String(v.to_string())
+    }
+}
+
+impl From<String> for Value {
+    fn from(v: String) -> Self {
+        Self::String(v)
+    }
+}
+
+impl std::fmt::Display for VarType {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(match self {
+            Self::Real => "Real",
+            Self::Integer => "Integer",
+            Self::Boolean => "Boolean",
+            Self::String => "String",
+        })
+    }
+}
+
 /// One FMU instance of the system.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Component {

@@ -1,4 +1,4 @@
-//! mrsim's own zip extraction (fmi-notes.md §1 "Extraction"): the zip crate alone keeps relative
+//! `archive`: mrsim's own zip extraction (fmi-notes.md §1 "Extraction"): the zip crate alone keeps relative
 //! symlinks that point outside, strips a leading `/` silently and has no size or count limit.
 //!
 //! Every entry name is checked before anything is written; sizes are counted while streaming, so
@@ -10,7 +10,46 @@ use std::path::{Component, Path, PathBuf};
 
 use tempfile::TempDir;
 
-use crate::load::LoadError;
+/// Why an archive (.fmu, .ssp) could not be extracted. Every message names the archive.
+#[derive(Debug, thiserror::Error)]
+pub enum ArchiveError {
+    /// A file could not be read or written.
+    #[error("{}: {source}", path.display())]
+    Io {
+        /// The file.
+        path: PathBuf,
+        /// The OS error.
+        source: io::Error,
+    },
+    /// The zip archive (or one entry) is unreadable.
+    #[error("{}{}: not a readable zip archive: {message}", archive.display(), entry.as_ref().map(|e| format!(", entry `{e}`")).unwrap_or_default())]
+    Zip {
+        /// The archive.
+        archive: PathBuf,
+        /// The entry, if the error concerns one.
+        entry: Option<String>,
+        /// What the zip reader said.
+        message: String,
+    },
+    /// An entry that would land outside the folder, or a symlink.
+    #[error("{}: entry `{entry}` refused: {reason}", archive.display())]
+    UnsafeEntry {
+        /// The archive.
+        archive: PathBuf,
+        /// Entry name as stored.
+        entry: String,
+        /// Why.
+        reason: String,
+    },
+    /// Too many entries or too many uncompressed bytes.
+    #[error("{}: refused: {message}", archive.display())]
+    Limit {
+        /// The archive.
+        archive: PathBuf,
+        /// Which limit.
+        message: String,
+    },
+}
 
 /// What an archive may contain.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -32,19 +71,19 @@ impl Default for Limits {
 
 /// Extracts `archive` into a new temporary folder (`$TMPDIR/mrsim-XXXXXX`), removed when the
 /// returned [`TempDir`] is dropped (and on every error path here).
-pub fn extract(archive: &Path, limits: &Limits) -> Result<TempDir, LoadError> {
-    let io_err = |source| LoadError::Io {
+pub fn extract(archive: &Path, limits: &Limits) -> Result<TempDir, ArchiveError> {
+    let io_err = |source| ArchiveError::Io {
         path: archive.to_path_buf(),
         source,
     };
     let file = File::open(archive).map_err(io_err)?;
-    let mut zip = zip::ZipArchive::new(file).map_err(|e| LoadError::Zip {
+    let mut zip = zip::ZipArchive::new(file).map_err(|e| ArchiveError::Zip {
         archive: archive.to_path_buf(),
         entry: None,
         message: e.to_string(),
     })?;
     if zip.len() > limits.max_entries {
-        return Err(LoadError::ArchiveLimit {
+        return Err(ArchiveError::Limit {
             archive: archive.to_path_buf(),
             message: format!(
                 "{} entries, more than the limit of {}",
@@ -59,13 +98,13 @@ pub fn extract(archive: &Path, limits: &Limits) -> Result<TempDir, LoadError> {
         .map_err(io_err)?;
     let mut remaining = limits.max_total_bytes;
     for i in 0..zip.len() {
-        let mut entry = zip.by_index(i).map_err(|e| LoadError::Zip {
+        let mut entry = zip.by_index(i).map_err(|e| ArchiveError::Zip {
             archive: archive.to_path_buf(),
             entry: Some(format!("#{i}")),
             message: e.to_string(),
         })?;
         let name = entry.name().to_string();
-        let refuse = |reason: &str| LoadError::UnsafeEntry {
+        let refuse = |reason: &str| ArchiveError::UnsafeEntry {
             archive: archive.to_path_buf(),
             entry: name.clone(),
             reason: reason.to_string(),
@@ -76,7 +115,7 @@ pub fn extract(archive: &Path, limits: &Limits) -> Result<TempDir, LoadError> {
         let rel = safe_relative_path(&name).map_err(&refuse)?;
         let Some(rel) = rel else { continue }; // "./" or similar: nothing to create
         let target = dir.path().join(&rel);
-        let write_err = |source: io::Error| LoadError::Io {
+        let write_err = |source: io::Error| ArchiveError::Io {
             path: target.clone(),
             source,
         };
@@ -100,14 +139,14 @@ pub fn extract(archive: &Path, limits: &Limits) -> Result<TempDir, LoadError> {
             })?;
         // Read one byte past the budget: reaching it means the entry is too large.
         let copied = io::copy(&mut (&mut entry).take(remaining + 1), &mut out).map_err(|e| {
-            LoadError::Zip {
+            ArchiveError::Zip {
                 archive: archive.to_path_buf(),
                 entry: Some(name.clone()),
                 message: e.to_string(),
             }
         })?;
         if copied > remaining {
-            return Err(LoadError::ArchiveLimit {
+            return Err(ArchiveError::Limit {
                 archive: archive.to_path_buf(),
                 message: format!(
                     "entry `{name}` takes the uncompressed total over the limit of {} bytes",

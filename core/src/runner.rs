@@ -12,6 +12,7 @@
 //! run on to the end (continuous ones step exactly to it), the terminated one is held and gets
 //! no more inputs or steps, and the end gets a row, as a stop time does ([`Termination`]).
 
+use std::sync::Arc;
 use std::time::{Duration, Instant};
 
 use crate::recorder::{RecordError, Recorder, Signal, Source};
@@ -302,10 +303,35 @@ struct VisitBatch {
     string: Reads<String>,
 }
 
-/// A prepared run of one system: buffers sized once, then [`Runner::run`].
-pub struct Runner<'s> {
-    system: &'s System,
-    schedule: &'s Schedule,
+/// Where a run is: not started, at an instant (its exchange and row done, its steps not yet
+/// taken), ended (units terminated), or failed.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum Phase {
+    Ready,
+    Running,
+    Done,
+    Failed,
+}
+
+/// A prepared run of one system: buffers sized once, then [`Runner::run`], or
+/// [`Runner::start`], [`Runner::advance`] as often as wanted, and the recorder's finish.
+///
+/// The runner owns its system and schedule (shared by `Arc`), so it can live beside the units
+/// in a type that also owns the units, such as `mrsim::Simulation`.
+pub struct Runner {
+    system: Arc<System>,
+    schedule: Arc<Schedule>,
+    phase: Phase,
+    /// The current instant (tick), its place on the output grid, the grid's next point.
+    k: u64,
+    on_grid: bool,
+    next_output: u64,
+    /// Wall-clock time of the start, for `RunOptions::realtime`.
+    wall0: Instant,
+    /// Per component and output: its store slot, and whether the runner keeps it current
+    /// (read at every instant the component takes part in).
+    out_slot: Vec<Vec<usize>>,
+    used: Vec<Vec<bool>>,
     comps: Vec<Comp>,
     store: Store,
     signals: Vec<Signal>,
@@ -340,9 +366,10 @@ fn at(mut e: UnitError, component: &str, time: f64) -> UnitError {
     e
 }
 
-impl<'s> Runner<'s> {
+impl Runner {
     /// Prepares the buffers for `system` run per `schedule`, recording `signals`.
-    pub fn new(system: &'s System, schedule: &'s Schedule, signals: &[Signal]) -> Self {
+    pub fn new(system_arc: Arc<System>, schedule_arc: Arc<Schedule>, signals: &[Signal]) -> Self {
+        let (system, schedule) = (&*system_arc, &*schedule_arc);
         let mut store = Store::default();
         let mut comps = Vec::with_capacity(system.components.len());
         // Output slot of (component, output index) in its type's store.
@@ -494,8 +521,13 @@ impl<'s> Runner<'s> {
             .collect();
         let strings = signals.iter().filter(|s| s.ty == VarType::String).count();
         Self {
-            system,
-            schedule,
+            phase: Phase::Ready,
+            k: 0,
+            on_grid: false,
+            next_output: 0,
+            wall0: Instant::now(),
+            out_slot,
+            used,
             comps,
             store,
             signals: signals.to_vec(),
@@ -516,18 +548,80 @@ impl<'s> Runner<'s> {
             is_active: vec![false; system.components.len()],
             stop: schedule.stop_ticks,
             stats: RunStats::default(),
+            system: system_arc,
+            schedule: schedule_arc,
         }
+    }
+
+    /// The system run.
+    pub fn system(&self) -> &Arc<System> {
+        &self.system
+    }
+
+    /// The schedule followed.
+    pub fn schedule(&self) -> &Arc<Schedule> {
+        &self.schedule
+    }
+
+    /// The signals recorded.
+    pub fn signals(&self) -> &[Signal] {
+        &self.signals
+    }
+
+    /// The current instant, in ticks after the start: after [`Self::start`] and each
+    /// [`Self::advance`], the last instant whose exchange and row are done (its steps are not
+    /// taken yet); after the end, the run's last instant.
+    pub fn tick(&self) -> u64 {
+        self.k
+    }
+
+    /// The run's last tick: the schedule's stop, or earlier once an FMU asked to terminate.
+    pub fn stop_tick(&self) -> u64 {
+        self.stop
+    }
+
+    /// Whether [`Self::start`] was called.
+    pub fn is_started(&self) -> bool {
+        self.phase != Phase::Ready
+    }
+
+    /// Whether [`Self::start`] succeeded and the run has neither ended nor failed.
+    pub fn is_running(&self) -> bool {
+        self.phase == Phase::Running
+    }
+
+    /// Whether the run reached its end (every unit terminated).
+    pub fn is_done(&self) -> bool {
+        self.phase == Phase::Done
+    }
+
+    /// What the run did so far.
+    pub fn stats(&self) -> &RunStats {
+        &self.stats
     }
 
     /// Runs from start to stop: parameters, initialisation, the events, terminate. The recorder
     /// is started first and finished on every exit path, so the rows written stay valid. On a
     /// unit error the run stops and the error names the component, function and time.
+    ///
+    /// The same as [`Self::start`], [`Self::advance`] to the end, then `recorder.finish()`.
     pub fn run(
         &mut self,
         units: &mut [Box<dyn Unit>],
         recorder: &mut dyn Recorder,
         mut options: RunOptions<'_>,
     ) -> Result<RunStats, RunError> {
+        self.check_units(units)?;
+        let result = self
+            .start(units, recorder, &mut options)
+            .and_then(|()| self.advance(units, recorder, u64::MAX, &mut options));
+        let finished = recorder.finish();
+        result?;
+        finished?;
+        Ok(std::mem::take(&mut self.stats))
+    }
+
+    fn check_units(&self, units: &[Box<dyn Unit>]) -> Result<(), RunError> {
         if units.len() != self.comps.len() {
             return Err(RunError::Setup(format!(
                 "{} units for the {} components of system `{}`",
@@ -536,63 +630,107 @@ impl<'s> Runner<'s> {
                 self.system.name
             )));
         }
-        let result = recorder
-            .start(&self.signals)
-            .map_err(RunError::from)
-            .and_then(|()| self.simulate(units, recorder, &mut options));
-        let finished = recorder.finish();
-        let stats = result?;
-        finished?;
-        Ok(stats)
+        Ok(())
     }
 
-    fn simulate(
+    /// Starts the recorder, sets the parameters, initialises the units and does the first
+    /// instant (exchange and row at the start time). The recorder is not finished here, on
+    /// any path: that is the caller's, once, after the last [`Self::advance`].
+    pub fn start(
         &mut self,
         units: &mut [Box<dyn Unit>],
         recorder: &mut dyn Recorder,
         options: &mut RunOptions<'_>,
-    ) -> Result<RunStats, RunError> {
+    ) -> Result<(), RunError> {
+        self.check_units(units)?;
+        if self.phase != Phase::Ready {
+            return Err(RunError::Setup("the run was already started".into()));
+        }
+        self.phase = Phase::Failed;
+        recorder.start(&self.signals)?;
         self.initialize(units)?;
-        let sched = self.schedule;
-        let wall0 = Instant::now();
-        let total = sched.stop_ticks as f64;
+        self.wall0 = Instant::now();
         // Every component takes part at tick 0; the output grid's next point.
         self.next.iter_mut().for_each(|n| *n = 0);
-        self.stop = sched.stop_ticks;
-        let mut next_output = 0u64;
-        let mut k = 0u64;
+        self.stop = self.schedule.stop_ticks;
+        self.next_output = 0;
+        self.k = 0;
+        self.event(units, recorder, options)?;
+        self.phase = Phase::Running;
+        Ok(())
+    }
+
+    /// Steps on from the current instant through every instant up to tick `until` (relative
+    /// to the start; `u64::MAX`: to the end) and stops at the last of them, its exchange and
+    /// row done, its steps not taken. At the run's end every unit is terminated and `Ok(true)`
+    /// is returned. After an error the run is over ([`Self::is_running`] is false).
+    pub fn advance(
+        &mut self,
+        units: &mut [Box<dyn Unit>],
+        recorder: &mut dyn Recorder,
+        until: u64,
+        options: &mut RunOptions<'_>,
+    ) -> Result<bool, RunError> {
+        match self.phase {
+            Phase::Running => {}
+            Phase::Done => return Ok(true),
+            Phase::Ready | Phase::Failed => {
+                return Err(RunError::Setup("the run is not started or has failed".into()));
+            }
+        }
+        self.check_units(units)?;
+        let result = self.events(units, recorder, until, options);
+        self.phase = match result {
+            Ok(true) => Phase::Done,
+            Ok(false) => Phase::Running,
+            Err(_) => Phase::Failed,
+        };
+        result
+    }
+
+    /// Ends a run early at the current instant: fmi2Terminate on every unit. Rows recorded so
+    /// far stay as they are; the recorder is the caller's to finish.
+    pub fn terminate(&mut self, units: &mut [Box<dyn Unit>]) -> Result<(), RunError> {
+        if self.phase != Phase::Running {
+            return Ok(());
+        }
+        self.phase = Phase::Failed;
+        let t = self.schedule.time(self.k);
+        for (unit, c) in units.iter_mut().zip(&self.comps) {
+            unit.terminate().map_err(|e| at(e, &c.name, t))?;
+        }
+        self.phase = Phase::Done;
+        Ok(())
+    }
+
+    /// The events after the current one through `until`: from each instant its steps, then
+    /// the next instant's exchange and row (architecture.md, "mrsim", steps 1-5).
+    fn events(
+        &mut self,
+        units: &mut [Box<dyn Unit>],
+        recorder: &mut dyn Recorder,
+        until: u64,
+        options: &mut RunOptions<'_>,
+    ) -> Result<bool, RunError> {
         loop {
-            let t = sched.time(k);
-            if options.realtime {
-                let ahead =
-                    Duration::from_secs_f64(sched.duration(k)).saturating_sub(wall0.elapsed());
-                if ahead > Duration::from_micros(500) {
-                    std::thread::sleep(ahead);
-                }
-            }
-            // 1.-3.: the exchange at t; 5. the row at t (before the steps: a step that fails
-            // from t leaves the row at t complete on disk); 4. the steps.
-            self.exchange(units, k, t)?;
-            self.stats.events += 1;
-            // `Schedule::is_output`, incrementally.
-            let on_grid = k == next_output;
-            if on_grid {
-                next_output = next_output.saturating_add(sched.output_ticks);
-            }
-            if on_grid || k == self.stop {
-                debug_assert!(sched.is_output(k) || k == self.stop);
-                self.record(recorder, t)?;
-                if let Some(p) = options.progress.as_mut() {
-                    p(t, k as f64 / total);
-                }
-            }
+            let k = self.k;
             if k >= self.stop {
                 break;
             }
+            // Pause at the last instant <= until (the next event is known before the steps).
+            if until != u64::MAX
+                && self
+                    .schedule
+                    .next_event(k)
+                    .is_none_or(|n| n.min(self.stop) > until)
+            {
+                return Ok(false);
+            }
+            let t = self.schedule.time(k);
             self.step_active(units, k, t)?;
             if self.stop == k {
                 // An FMU terminated without completing its step from t: t is the end.
-                if !on_grid {
+                if !self.on_grid {
                     self.record(recorder, t)?;
                 }
                 break;
@@ -602,34 +740,121 @@ impl<'s> Runner<'s> {
             let next = self
                 .next
                 .iter()
-                .fold(next_output.min(self.stop), |m, &n| m.min(n));
-            debug_assert_eq!(Some(next), sched.next_event(k).map(|n| n.min(self.stop)));
-            k = next;
+                .fold(self.next_output.min(self.stop), |m, &n| m.min(n));
+            debug_assert_eq!(
+                Some(next),
+                self.schedule.next_event(k).map(|n| n.min(self.stop))
+            );
+            self.k = next;
+            self.event(units, recorder, options)?;
         }
-        let t = sched.time(self.stop);
+        let t = self.schedule.time(self.stop);
         for (unit, c) in units.iter_mut().zip(&self.comps) {
             unit.terminate().map_err(|e| at(e, &c.name, t))?;
         }
-        Ok(std::mem::take(&mut self.stats))
+        Ok(true)
+    }
+
+    /// One instant's exchange (steps 1-3) and, on the output grid or at the end, its row
+    /// (step 5; before the steps: a step that fails from t leaves the row at t on disk).
+    fn event(
+        &mut self,
+        units: &mut [Box<dyn Unit>],
+        recorder: &mut dyn Recorder,
+        options: &mut RunOptions<'_>,
+    ) -> Result<(), RunError> {
+        let k = self.k;
+        let t = self.schedule.time(k);
+        if options.realtime {
+            let ahead = Duration::from_secs_f64(self.schedule.duration(k))
+                .saturating_sub(self.wall0.elapsed());
+            if ahead > Duration::from_micros(500) {
+                std::thread::sleep(ahead);
+            }
+        }
+        self.exchange(units, k, t)?;
+        self.stats.events += 1;
+        // `Schedule::is_output`, incrementally.
+        self.on_grid = k == self.next_output;
+        if self.on_grid {
+            self.next_output = self.next_output.saturating_add(self.schedule.output_ticks);
+        }
+        if self.on_grid || k == self.stop {
+            debug_assert!(self.schedule.is_output(k) || k == self.stop);
+            self.record(recorder, t)?;
+            if let Some(p) = options.progress.as_mut() {
+                p(t, k as f64 / self.schedule.stop_ticks as f64);
+            }
+        }
+        Ok(())
+    }
+
+    /// The value of output `output` of component `component` at the current instant: as the
+    /// runner last read it when it keeps it current (connected or recorded outputs), else
+    /// read from the unit now (for a periodic unit between its points, its value at the end
+    /// of the step it has taken).
+    pub fn output(
+        &self,
+        units: &mut [Box<dyn Unit>],
+        component: usize,
+        output: usize,
+    ) -> Result<Value, RunError> {
+        let port = &self.system.components[component].outputs[output];
+        let slot = self.out_slot[component][output];
+        if self.used[component][output] && self.phase != Phase::Ready {
+            return Ok(match port.ty {
+                VarType::Real => Value::Real(self.store.real[slot]),
+                VarType::Integer => Value::Integer(self.store.int[slot]),
+                VarType::Boolean => Value::Boolean(self.store.boolean[slot]),
+                VarType::String => Value::String(self.store.string[slot].clone()),
+            });
+        }
+        let t = self.schedule.time(self.k);
+        units[component]
+            .get_value(port.vr, port.ty)
+            .map_err(|e| RunError::Unit(at(e, &self.comps[component].name, t)))
+    }
+
+    /// Sets input `input` of component `component`, which no connection feeds, to `value`
+    /// (of the input's type): it holds from the current instant's steps on, and a recorded
+    /// column of it shows it from the next row.
+    pub fn set_input(
+        &mut self,
+        units: &mut [Box<dyn Unit>],
+        component: usize,
+        input: usize,
+        value: &Value,
+    ) -> Result<(), RunError> {
+        let port = &self.system.components[component].inputs[input];
+        let t = self.schedule.time(self.k);
+        units[component]
+            .set_value(port.vr, value)
+            .map_err(|e| at(e, &self.comps[component].name, t))?;
+        // Recorded unconnected inputs are read once after initialisation: keep them current.
+        for (j, &(c, cvr, _)) in self.consts.iter().enumerate() {
+            if c == component && cvr == port.vr {
+                match value {
+                    Value::Real(v) => self.const_vals[j] = *v,
+                    Value::Integer(v) => self.const_vals[j] = f64::from(*v),
+                    Value::Boolean(v) => self.const_vals[j] = f64::from(u8::from(*v)),
+                    Value::String(v) => self.const_strs[j].clone_from(v),
+                }
+            }
+        }
+        Ok(())
     }
 
     /// Parameters, enter initialisation, outputs propagated in visit order (steps 1 and 3 at
     /// the start time) so initial outputs are consistent, exit initialisation.
     fn initialize(&mut self, units: &mut [Box<dyn Unit>]) -> Result<(), RunError> {
-        let sched = self.schedule;
-        let t0 = sched.time(0);
-        let stop = sched.time(sched.stop_ticks);
+        let t0 = self.schedule.time(0);
+        let stop = self.schedule.time(self.schedule.stop_ticks);
         for (i, unit) in units.iter_mut().enumerate() {
             let comp = &self.system.components[i];
+            // The one place parameter values are set (the loader only resolves them).
             for (port, value) in &comp.parameters {
-                let vr = [port.vr];
-                let r = match value {
-                    Value::Real(v) => unit.set_real(&vr, &[*v]),
-                    Value::Integer(v) => unit.set_integer(&vr, &[*v]),
-                    Value::Boolean(v) => unit.set_boolean(&vr, &[*v]),
-                    Value::String(v) => unit.set_string(&vr, &[v.as_str()]),
-                };
-                r.map_err(|e| at(e, &comp.name, t0))?;
+                unit.set_value(port.vr, value)
+                    .map_err(|e| at(e, &comp.name, t0))?;
             }
             unit.enter_initialization(t0, Some(stop))
                 .map_err(|e| at(e, &comp.name, t0))?;
@@ -695,7 +920,7 @@ impl<'s> Runner<'s> {
             let r = o.real.1..o.real.1 + o.real.0.len();
             unit.get_real(&o.real.0, &mut self.store.real[r.clone()])
                 .map_err(err)?;
-            nan_check(self.system, i, &o.real.0, &self.store.real[r], t)?;
+            nan_check(&self.system, i, &o.real.0, &self.store.real[r], t)?;
         }
         if !o.int.0.is_empty() {
             let r = o.int.1..o.int.1 + o.int.0.len();
@@ -717,7 +942,7 @@ impl<'s> Runner<'s> {
 
     /// The components at a communication point at tick `k`, in visit order.
     fn collect_active(&mut self, k: u64) {
-        let sched = self.schedule;
+        let sched = &*self.schedule;
         self.active.clear();
         for &c in &sched.order {
             // The same as `sched.takes_part(c, k)`: events visit every tick at which some
@@ -736,7 +961,7 @@ impl<'s> Runner<'s> {
     /// inputs its outputs depend on from the current values of their sources, then reading
     /// those outputs.
     fn visit(&mut self, units: &mut [Box<dyn Unit>], t: f64) -> Result<(), RunError> {
-        let system = self.system;
+        let system = &*self.system;
         for v in &mut self.visits {
             if !self.is_active[v.component] {
                 continue;
@@ -800,7 +1025,6 @@ impl<'s> Runner<'s> {
     /// continuous: the next event it takes part in, or the run's end if that is sooner); none
     /// steps beyond the run's end. A component that asks to terminate is [`Self::halt`]ed.
     fn step_active(&mut self, units: &mut [Box<dyn Unit>], k: u64, t: f64) -> Result<(), RunError> {
-        let sched = self.schedule;
         for n in 0..self.active.len() {
             let i = self.active[n];
             let (next, h) = match self.period[i] {
@@ -808,16 +1032,16 @@ impl<'s> Runner<'s> {
                 // step is one period (a saturated `next` lies beyond the stop).
                 Some((p, h)) => (k.saturating_add(p), h),
                 None => {
-                    let next = sched.next_part(i, k).min(self.stop);
-                    (next, sched.duration(next.saturating_sub(k)))
+                    let next = self.schedule.next_part(i, k).min(self.stop);
+                    (next, self.schedule.duration(next.saturating_sub(k)))
                 }
             };
-            debug_assert_eq!(next, sched.next_part(i, k).min(next));
+            debug_assert_eq!(next, self.schedule.next_part(i, k).min(next));
             self.next[i] = next;
             if next > self.stop {
                 continue;
             }
-            debug_assert_eq!(h.to_bits(), sched.duration(next - k).to_bits());
+            debug_assert_eq!(h.to_bits(), self.schedule.duration(next - k).to_bits());
             let stepped = units[i]
                 .do_step(t, h)
                 .map_err(|e| at(e, &self.comps[i].name, t))?;
@@ -838,7 +1062,7 @@ impl<'s> Runner<'s> {
     /// set stay recordable: after fmi2Discard the FMU takes only getters and fmi2Terminate.
     #[cold]
     fn halt(&mut self, i: usize, k: u64, next: u64, last_successful_time: Option<f64>) {
-        let sched = self.schedule;
+        let sched = &*self.schedule;
         let (t, t_end) = (sched.time(k), sched.time(next));
         let end = if completed_step(last_successful_time, t_end, sched.duration(next - k)) {
             next
@@ -1105,7 +1329,7 @@ mod tests {
         let sched = Schedule::new(sys, out, stop, alg).unwrap();
         let signals = select_signals(sys, &[]).unwrap();
         let mut rec = MemoryRecorder::default();
-        let mut runner = Runner::new(sys, &sched, &signals);
+        let mut runner = Runner::new(Arc::new(sys.clone()), Arc::new(sched.clone()), &signals);
         match runner.run(units, &mut rec, RunOptions::default()) {
             Ok(_) => Ok(rec),
             Err(e) => Err(Box::new((e, rec))),
@@ -1307,7 +1531,7 @@ mod tests {
         let signals = select_signals(&sys, &[]).unwrap();
         let mut csv = CsvRecorder::create(&path).unwrap();
         let res =
-            Runner::new(&sys, &sched, &signals).run(&mut units, &mut csv, RunOptions::default());
+            Runner::new(Arc::new(sys.clone()), Arc::new(sched.clone()), &signals).run(&mut units, &mut csv, RunOptions::default());
         assert!(res.is_err());
         let text = std::fs::read_to_string(&path).unwrap();
         assert_eq!(
@@ -1403,7 +1627,7 @@ mod tests {
             let sched = Schedule::new(&sys, r(1, 10), Rational::integer(1), alg).unwrap();
             let signals = select_signals(&sys, &[]).unwrap();
             let mut rec = MemoryRecorder::default();
-            let stats = Runner::new(&sys, &sched, &signals)
+            let stats = Runner::new(Arc::new(sys.clone()), Arc::new(sched.clone()), &signals)
                 .run(&mut units, &mut rec, RunOptions::default())
                 .unwrap();
             let tenths: Vec<f64> = (0..=6).map(|n| n as f64 / 10.0).collect();
@@ -1467,7 +1691,7 @@ mod tests {
             let sched =
                 Schedule::new(&sys, interval, Rational::integer(1), Algorithm::SampleHold).unwrap();
             let mut rec = MemoryRecorder::default();
-            let stats = Runner::new(&sys, &sched, &select_signals(&sys, &[]).unwrap())
+            let stats = Runner::new(Arc::new(sys.clone()), Arc::new(sched.clone()), &select_signals(&sys, &[]).unwrap())
                 .run(&mut units, &mut rec, RunOptions::default())
                 .unwrap();
             assert_eq!(rec.time, rows, "last = {last:?}, interval {interval}");
@@ -1527,7 +1751,7 @@ mod tests {
         let names = ["b.t", "a.y0", "b.s", "a.s", "a.t"].map(String::from);
         let signals = select_signals(&sys, &names).unwrap();
         let mut rec = MemoryRecorder::default();
-        Runner::new(&sys, &sched, &signals)
+        Runner::new(Arc::new(sys.clone()), Arc::new(sched.clone()), &signals)
             .run(&mut units, &mut rec, RunOptions::default())
             .unwrap();
         assert_eq!(rec.time, [0.0, 0.1, 0.2]);
@@ -1558,7 +1782,7 @@ mod tests {
         let sched = Schedule::new(&sys, r(1, 10), r(1, 10), Algorithm::SampleHold).unwrap();
         let signals = select_signals(&sys, &["a.y0".into(), "a.u0".into()]).unwrap();
         let mut rec = MemoryRecorder::default();
-        let stats = Runner::new(&sys, &sched, &signals)
+        let stats = Runner::new(Arc::new(sys.clone()), Arc::new(sched.clone()), &signals)
             .run(&mut units, &mut rec, RunOptions::default())
             .unwrap();
         assert_eq!(rec.column("a.y0").unwrap(), [7.0, 0.1]);
@@ -1582,7 +1806,7 @@ mod tests {
         let mut seen = Vec::new();
         let mut progress = |t: f64, f: f64| seen.push((t, f));
         let t0 = Instant::now();
-        Runner::new(&sys, &sched, &[])
+        Runner::new(Arc::new(sys.clone()), Arc::new(sched.clone()), &[])
             .run(
                 &mut units,
                 &mut MemoryRecorder::default(),
@@ -1612,5 +1836,92 @@ mod tests {
             .unwrap()
         };
         assert_eq!(go(), go());
+    }
+
+    #[test]
+    fn a_run_in_pieces_makes_the_same_calls_and_rows_as_one_run() {
+        // Continuous and periodic units, an output grid of its own: pauses at event ticks,
+        // between them, before the start and past the stop.
+        let specs = |log: &Log| {
+            let mut cont = clock("c", Rate::Continuous);
+            cont.inputs = 1;
+            cont.deps = vec![Some(vec![0])];
+            cont.outputs = Box::new(|u, x| vec![u[0] + x[0]]);
+            cont.step = Box::new(|_, h, u, x| {
+                x[0] += h * u[0];
+                Ok(Stepped::Done)
+            });
+            build(
+                vec![clock("a", Rate::Periodic(r(1, 7))), cont],
+                &[((0, 0), (1, 0))],
+                log,
+            )
+        };
+        let (whole_log, piece_log) = (Log::default(), Log::default());
+        let (sys, mut units) = specs(&whole_log);
+        let whole = run_mem(&sys, &mut units, r(1, 5), r(2, 1), Algorithm::SampleHold).unwrap();
+
+        let (sys, mut units) = specs(&piece_log);
+        let sched = Schedule::new(&sys, r(1, 5), r(2, 1), Algorithm::SampleHold).unwrap();
+        let signals = select_signals(&sys, &[]).unwrap();
+        let mut runner = Runner::new(Arc::new(sys.clone()), Arc::new(sched.clone()), &signals);
+        let mut rec = MemoryRecorder::default();
+        let mut options = RunOptions::default();
+        runner.start(&mut units, &mut rec, &mut options).unwrap();
+        assert_eq!(runner.tick(), 0);
+        let mut last = 0;
+        for until in [0, 3, 5, 5, 17, 20, 21, 34, 60, 69, u64::MAX - 1] {
+            let done = runner
+                .advance(&mut units, &mut rec, until, &mut options)
+                .unwrap();
+            // The last instant at or before `until` (the tick is 1/35 s; events at multiples
+            // of 5 (a) and 7 (output grid)).
+            let expect = (0..=until.min(sched.stop_ticks))
+                .rev()
+                .find(|k| k % 5 == 0 || k % 7 == 0 || *k == sched.stop_ticks)
+                .unwrap();
+            assert_eq!(runner.tick(), expect, "until {until}");
+            assert!(runner.tick() >= last);
+            last = runner.tick();
+            assert_eq!(done, expect == sched.stop_ticks, "until {until}");
+        }
+        assert!(runner.is_done());
+        rec.finish().unwrap();
+        assert_eq!(rec, whole);
+        assert_eq!(*piece_log.borrow(), *whole_log.borrow());
+    }
+
+    #[test]
+    fn inputs_set_between_steps_hold_from_that_instant_and_are_recorded() {
+        let log = Log::default();
+        let mut integ = clock("b", Rate::Periodic(r(1, 10)));
+        integ.inputs = 1;
+        integ.step = Box::new(|_, h, u, x| {
+            x[0] += h * u[0];
+            Ok(Stepped::Done)
+        });
+        let (sys, mut units) = build(vec![integ], &[], &log);
+        let sched = Schedule::new(&sys, r(1, 10), r(1, 1), Algorithm::SampleHold).unwrap();
+        let signals = select_signals(&sys, &["b.*".into(), "b.u0".into()]).unwrap();
+        let mut runner = Runner::new(Arc::new(sys), Arc::new(sched), &signals);
+        let mut rec = MemoryRecorder::default();
+        let mut options = RunOptions::default();
+        runner.start(&mut units, &mut rec, &mut options).unwrap();
+        runner.advance(&mut units, &mut rec, 4, &mut options).unwrap();
+        runner
+            .set_input(&mut units, 0, 0, &Value::Real(2.0))
+            .unwrap();
+        assert_eq!(runner.output(&mut units, 0, 0).unwrap(), Value::Real(0.0));
+        runner.advance(&mut units, &mut rec, 6, &mut options).unwrap();
+        // Steps from 0.4 and 0.5 with u = 2: x(0.6) = 2 * 0.2.
+        let Value::Real(x) = runner.output(&mut units, 0, 0).unwrap() else {
+            panic!("a Real output")
+        };
+        assert!((x - 0.4).abs() < 1e-12, "{x}");
+        runner.terminate(&mut units).unwrap();
+        assert!(runner.is_done());
+        rec.finish().unwrap();
+        assert_eq!(rec.time.len(), 7);
+        assert_eq!(rec.column("b.u0").unwrap(), [0.0, 0.0, 0.0, 0.0, 0.0, 2.0, 2.0]);
     }
 }

@@ -24,18 +24,21 @@ pub enum RationalError {
     /// The float is NaN or infinite.
     #[error("{0} is not finite")]
     NotFinite(f64),
+    /// The reduced fraction does not fit in 64-bit integers.
+    #[error("`{0}` does not fit in 64-bit integers")]
+    Overflow(String),
     /// No fraction with a denominator up to the limit is within the tolerance.
     #[error("{0:e} has no exact fraction with a denominator up to {1}")]
     NoFraction(f64, i64),
 }
 
-const fn gcd(mut a: i64, mut b: i64) -> i64 {
+/// Greatest common divisor of `|a|` and `|b|` (0 when both are 0): the one integer gcd of mrsim,
+/// used here and by the schedule.
+pub fn gcd_i128(mut a: i128, mut b: i128) -> i128 {
     a = a.abs();
     b = b.abs();
     while b != 0 {
-        let r = a % b;
-        a = b;
-        b = r;
+        (a, b) = (b, a % b);
     }
     a
 }
@@ -46,12 +49,56 @@ impl Rational {
         if den == 0 {
             return Err(RationalError::ZeroDenominator(format!("{num}/{den}")));
         }
-        let g = gcd(num, den).max(1);
+        Self::reduced(i128::from(num), i128::from(den))
+            .ok_or_else(|| RationalError::Overflow(format!("{num}/{den}")))
+    }
+
+    /// `num/den` reduced, `None` when `den` is zero or the reduced fraction does not fit in i64.
+    fn reduced(num: i128, den: i128) -> Option<Self> {
+        if den == 0 {
+            return None;
+        }
+        let g = gcd_i128(num, den).max(1);
         let s = if den < 0 { -1 } else { 1 };
-        Ok(Self {
-            num: s * num / g,
-            den: s * den / g,
+        Some(Self {
+            num: i64::try_from(s * num / g).ok()?,
+            den: i64::try_from(s * den / g).ok()?,
         })
+    }
+
+    /// `self + other`, `None` on overflow.
+    pub fn checked_add(self, other: Self) -> Option<Self> {
+        let (a, b, c, d) = self.wide(other);
+        Self::reduced(a * d + c * b, b * d)
+    }
+
+    /// `self - other`, `None` on overflow.
+    pub fn checked_sub(self, other: Self) -> Option<Self> {
+        let (a, b, c, d) = self.wide(other);
+        Self::reduced(a * d - c * b, b * d)
+    }
+
+    /// `self * other`, `None` on overflow.
+    pub fn checked_mul(self, other: Self) -> Option<Self> {
+        let (a, b, c, d) = self.wide(other);
+        Self::reduced(a * c, b * d)
+    }
+
+    /// `self / other`, `None` on overflow or when `other` is zero.
+    pub fn checked_div(self, other: Self) -> Option<Self> {
+        let (a, b, c, d) = self.wide(other);
+        Self::reduced(a * d, b * c)
+    }
+
+    /// Both fractions as i128 parts: products of two i64 cannot overflow, and sums of two such
+    /// products neither.
+    fn wide(self, other: Self) -> (i128, i128, i128, i128) {
+        (
+            i128::from(self.num),
+            i128::from(self.den),
+            i128::from(other.num),
+            i128::from(other.den),
+        )
     }
 
     /// The integer `n`.
@@ -161,18 +208,18 @@ impl Rational {
     /// multiple of both (1/2000 and 1/120 -> 1/40). `None` on overflow.
     pub fn lcm(self, other: Self) -> Option<Self> {
         // lcm(a/b, c/d) = lcm(a, c) / gcd(b, d) for fractions in lowest terms.
-        let g = gcd(self.num, other.num).max(1);
-        let num = (self.num / g).checked_mul(other.num)?.abs();
-        Self::new(num, gcd(self.den, other.den)).ok()
+        let (a, b, c, d) = self.wide(other);
+        let g = gcd_i128(a, c).max(1);
+        Self::reduced((a / g * c).abs(), gcd_i128(b, d))
     }
 
     /// Greatest common divisor of two positive rationals: the largest value of which both are
     /// integer multiples (1/2000 and 1/120 -> 1/6000). `None` on overflow.
     pub fn gcd(self, other: Self) -> Option<Self> {
         // gcd(a/b, c/d) = gcd(a, c) / lcm(b, d).
-        let g = gcd(self.den, other.den).max(1);
-        let den = (self.den / g).checked_mul(other.den)?;
-        Self::new(gcd(self.num, other.num), den).ok()
+        let (a, b, c, d) = self.wide(other);
+        let g = gcd_i128(b, d).max(1);
+        Self::reduced(gcd_i128(a, c), b / g * d)
     }
 
     /// `self / other` as an exact integer, when it is one.
@@ -183,6 +230,20 @@ impl Rational {
             return None;
         }
         i64::try_from(n / d).ok()
+    }
+}
+
+impl Ord for Rational {
+    /// Exact: `a/b < c/d` iff `a*d < c*b` (denominators are positive), in i128.
+    fn cmp(&self, other: &Self) -> std::cmp::Ordering {
+        let (a, b, c, d) = self.wide(*other);
+        (a * d).cmp(&(c * b))
+    }
+}
+
+impl PartialOrd for Rational {
+    fn partial_cmp(&self, other: &Self) -> Option<std::cmp::Ordering> {
+        Some(self.cmp(other))
     }
 }
 
@@ -251,5 +312,47 @@ mod tests {
         assert_eq!(camera.ratio_integer(r(1, 6000)), Some(50));
         assert_eq!(joint.ratio_integer(r(1, 6000)), Some(3));
         assert_eq!(joint.ratio_integer(camera), None);
+    }
+
+    #[test]
+    fn order_is_exact_for_negative_and_huge_values() {
+        assert!(r(1, 120) < r(1, 100));
+        assert!(r(-1, 2) < r(-1, 3));
+        assert!(r(-1, 3) < r(0, 1));
+        assert_eq!(r(2, 4).cmp(&r(1, 2)), std::cmp::Ordering::Equal);
+        // Cross products near 2^126: i64 would overflow, f64 would call them equal.
+        let big = r(i64::MAX, i64::MAX - 1);
+        let bigger = r(i64::MAX - 1, i64::MAX - 2);
+        assert_ne!(big.to_f64().partial_cmp(&bigger.to_f64()), Some(std::cmp::Ordering::Less));
+        assert!(big < bigger);
+        assert!(r(i64::MIN + 1, 1) < r(i64::MAX, 1));
+        assert!(r(-i64::MAX, i64::MAX - 1) < r(-1, 1));
+        let mut v = vec![r(1, 2), r(-3, 4), r(1, 3), r(i64::MAX, 1), r(0, 1)];
+        v.sort();
+        assert_eq!(v, [r(-3, 4), r(0, 1), r(1, 3), r(1, 2), r(i64::MAX, 1)]);
+        assert_eq!(
+            [r(1, 120), r(1, 2000), r(1, 1000)].into_iter().min(),
+            Some(r(1, 2000))
+        );
+    }
+
+    #[test]
+    fn arithmetic_is_exact_and_overflow_is_none() {
+        assert_eq!(r(1, 120).checked_add(r(1, 2000)), Some(r(53, 6000)));
+        assert_eq!(r(10, 1).checked_sub(r(1, 4)), Some(r(39, 4)));
+        assert_eq!(r(0, 1).checked_sub(r(1, 3)), Some(r(-1, 3)));
+        assert_eq!(r(3, 4).checked_mul(r(2, 3)), Some(r(1, 2)));
+        assert_eq!(r(10, 1).checked_div(r(500, 1)), Some(r(1, 50)));
+        assert_eq!(r(1, 2).checked_div(r(0, 1)), None);
+        let max = Rational::integer(i64::MAX);
+        assert_eq!(max.checked_add(Rational::integer(1)), None);
+        assert_eq!(max.checked_mul(Rational::integer(2)), None);
+        assert_eq!(Rational::integer(i64::MIN + 1).checked_sub(max), None);
+        assert_eq!(r(1, i64::MAX).checked_div(Rational::integer(2)), None);
+        // Overflow of the unreduced product is fine when the result fits.
+        assert_eq!(max.checked_mul(r(1, i64::MAX)), Some(r(1, 1)));
+        assert_eq!(max.checked_sub(max), Some(r(0, 1)));
+        assert_eq!(r(1, i64::MAX).lcm(r(1, i64::MAX - 1)), Some(r(1, 1)));
+        assert_eq!(r(1, i64::MAX).gcd(r(1, i64::MAX - 1)), None);
     }
 }
