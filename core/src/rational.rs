@@ -323,7 +323,10 @@ mod tests {
         // Cross products near 2^126: i64 would overflow, f64 would call them equal.
         let big = r(i64::MAX, i64::MAX - 1);
         let bigger = r(i64::MAX - 1, i64::MAX - 2);
-        assert_ne!(big.to_f64().partial_cmp(&bigger.to_f64()), Some(std::cmp::Ordering::Less));
+        assert_ne!(
+            big.to_f64().partial_cmp(&bigger.to_f64()),
+            Some(std::cmp::Ordering::Less)
+        );
         assert!(big < bigger);
         assert!(r(i64::MIN + 1, 1) < r(i64::MAX, 1));
         assert!(r(-i64::MAX, i64::MAX - 1) < r(-1, 1));

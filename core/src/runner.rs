@@ -675,7 +675,9 @@ impl Runner {
             Phase::Running => {}
             Phase::Done => return Ok(true),
             Phase::Ready | Phase::Failed => {
-                return Err(RunError::Setup("the run is not started or has failed".into()));
+                return Err(RunError::Setup(
+                    "the run is not started or has failed".into(),
+                ));
             }
         }
         self.check_units(units)?;
@@ -1530,8 +1532,11 @@ mod tests {
             Schedule::new(&sys, r(1, 10), Rational::integer(1), Algorithm::SampleHold).unwrap();
         let signals = select_signals(&sys, &[]).unwrap();
         let mut csv = CsvRecorder::create(&path).unwrap();
-        let res =
-            Runner::new(Arc::new(sys.clone()), Arc::new(sched.clone()), &signals).run(&mut units, &mut csv, RunOptions::default());
+        let res = Runner::new(Arc::new(sys.clone()), Arc::new(sched.clone()), &signals).run(
+            &mut units,
+            &mut csv,
+            RunOptions::default(),
+        );
         assert!(res.is_err());
         let text = std::fs::read_to_string(&path).unwrap();
         assert_eq!(
@@ -1691,9 +1696,13 @@ mod tests {
             let sched =
                 Schedule::new(&sys, interval, Rational::integer(1), Algorithm::SampleHold).unwrap();
             let mut rec = MemoryRecorder::default();
-            let stats = Runner::new(Arc::new(sys.clone()), Arc::new(sched.clone()), &select_signals(&sys, &[]).unwrap())
-                .run(&mut units, &mut rec, RunOptions::default())
-                .unwrap();
+            let stats = Runner::new(
+                Arc::new(sys.clone()),
+                Arc::new(sched.clone()),
+                &select_signals(&sys, &[]).unwrap(),
+            )
+            .run(&mut units, &mut rec, RunOptions::default())
+            .unwrap();
             assert_eq!(rec.time, rows, "last = {last:?}, interval {interval}");
             let end = *rows.last().unwrap();
             assert_eq!(stats.terminations[0].end, end);
@@ -1907,12 +1916,16 @@ mod tests {
         let mut rec = MemoryRecorder::default();
         let mut options = RunOptions::default();
         runner.start(&mut units, &mut rec, &mut options).unwrap();
-        runner.advance(&mut units, &mut rec, 4, &mut options).unwrap();
+        runner
+            .advance(&mut units, &mut rec, 4, &mut options)
+            .unwrap();
         runner
             .set_input(&mut units, 0, 0, &Value::Real(2.0))
             .unwrap();
         assert_eq!(runner.output(&mut units, 0, 0).unwrap(), Value::Real(0.0));
-        runner.advance(&mut units, &mut rec, 6, &mut options).unwrap();
+        runner
+            .advance(&mut units, &mut rec, 6, &mut options)
+            .unwrap();
         // Steps from 0.4 and 0.5 with u = 2: x(0.6) = 2 * 0.2.
         let Value::Real(x) = runner.output(&mut units, 0, 0).unwrap() else {
             panic!("a Real output")
@@ -1922,6 +1935,9 @@ mod tests {
         assert!(runner.is_done());
         rec.finish().unwrap();
         assert_eq!(rec.time.len(), 7);
-        assert_eq!(rec.column("b.u0").unwrap(), [0.0, 0.0, 0.0, 0.0, 0.0, 2.0, 2.0]);
+        assert_eq!(
+            rec.column("b.u0").unwrap(),
+            [0.0, 0.0, 0.0, 0.0, 0.0, 2.0, 2.0]
+        );
     }
 }

@@ -22,3 +22,7 @@ pub mod ssp;
 pub(crate) mod xml;
 
 pub use simulation::{Error, Simulation, SimulationBuilder};
+
+/// docs/mrsim.md, whose "Embedding mrsim in a Rust program" example runs as a doctest.
+#[doc = include_str!("../../docs/mrsim.md")]
+pub mod guide {}

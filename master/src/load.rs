@@ -66,7 +66,7 @@ pub enum LoadError {
         /// names the FMU and the component).
         message: String,
     },
-/// A .ssd/.ssv element is missing, malformed or unsupported.
+    /// A .ssd/.ssv element is missing, malformed or unsupported.
     #[error("{}: {element}: {message}", file.display())]
     Ssd {
         /// The .ssd (or .ssv).
@@ -413,11 +413,7 @@ fn resolve_file(
 }
 
 /// Opens every distinct FMU file once, in component order (one Arc per component).
-fn open_fmus(
-    ssd: &Ssd,
-    limits: &Limits,
-    load_binaries: bool,
-) -> Result<Vec<Arc<Fmu>>, LoadError> {
+fn open_fmus(ssd: &Ssd, limits: &Limits, load_binaries: bool) -> Result<Vec<Arc<Fmu>>, LoadError> {
     let mut by_file: HashMap<PathBuf, Arc<Fmu>> = HashMap::new();
     let mut out = Vec::with_capacity(ssd.components.len());
     for c in &ssd.components {

@@ -393,7 +393,8 @@ impl SimulationBuilder {
             })?
         };
         let note = if self.signals.is_empty() && !self.record_none {
-            crate::recorder::strings_left_out(&loaded.system).map(|n| format!("{}: {n}", file.display()))
+            crate::recorder::strings_left_out(&loaded.system)
+                .map(|n| format!("{}: {n}", file.display()))
         } else {
             None
         };
@@ -534,13 +535,18 @@ impl<R: Recorder> Simulation<R> {
 
     /// The recorder.
     pub fn recorder(&self) -> &R {
-        self.recorder.as_ref().expect("the recorder is only taken by into_recorder")
+        self.recorder
+            .as_ref()
+            .expect("the recorder is only taken by into_recorder")
     }
 
     /// Ends the run ([`Self::stop`]) and hands back the recorder.
     pub fn into_recorder(mut self) -> Result<R, Error> {
         let stopped = self.stop();
-        let recorder = self.recorder.take().expect("the recorder is only taken here");
+        let recorder = self
+            .recorder
+            .take()
+            .expect("the recorder is only taken here");
         stopped.map(|_| recorder)
     }
 
@@ -614,7 +620,10 @@ impl<R: Recorder> Simulation<R> {
         let Some(recorder) = self.recorder.as_mut() else {
             return Ok(false);
         };
-        match self.runner.advance(&mut self.units, recorder, until, options) {
+        match self
+            .runner
+            .advance(&mut self.units, recorder, until, options)
+        {
             Ok(true) => self.finish(Ok(())).map(|()| true),
             Ok(false) => Ok(false),
             Err(e) => self.finish(Err(e)).map(|()| false),
@@ -687,9 +696,12 @@ impl<R: Recorder> Simulation<R> {
             (ci, None, Some(i)) => {
                 let port: &Port = &self.system().components[ci].inputs[i];
                 let (vr, ty) = (port.vr, port.ty);
-                self.units[ci]
-                    .get_value(vr, ty)
-                    .map_err(|e| RunError::Unit(crate::unit::UnitError { time: self.time(), ..e }))
+                self.units[ci].get_value(vr, ty).map_err(|e| {
+                    RunError::Unit(crate::unit::UnitError {
+                        time: self.time(),
+                        ..e
+                    })
+                })
             }
             (_, None, None) => {
                 return Err(Error::UnknownVariable {
@@ -806,7 +818,10 @@ mod tests {
     #[test]
     fn param_texts_parse_or_say_why_not() {
         let p: ParamOverride = "camera.period= 1/125".parse().unwrap();
-        assert_eq!((p.component.as_str(), p.variable.as_str()), ("camera", "period"));
+        assert_eq!(
+            (p.component.as_str(), p.variable.as_str()),
+            ("camera", "period")
+        );
         assert_eq!(p.value, " 1/125");
         let e = "period=1".parse::<ParamOverride>().unwrap_err();
         assert_eq!(

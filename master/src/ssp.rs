@@ -424,11 +424,7 @@ mod raw {
 
 /// Parses the .ssd at `path`; `shown` names it in errors; `archive_root` is the .ssp folder
 /// that every referenced file must stay inside.
-fn parse_ssd_file(
-    path: &Path,
-    shown: &Path,
-    archive_root: Option<&Path>,
-) -> Result<Ssd, SspError> {
+fn parse_ssd_file(path: &Path, shown: &Path, archive_root: Option<&Path>) -> Result<Ssd, SspError> {
     let xml = read_xml_file(path).map_err(|e| e.rename_file(shown))?;
     let raw: raw::Ssd = parse_xml(&xml, shown)?;
     let base = path.parent().unwrap_or(Path::new(".")).to_path_buf();

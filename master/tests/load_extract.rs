@@ -110,7 +110,10 @@ fn oversize_total_checked_while_streaming() {
         max_entries: 100,
     };
     let e = refused(&z, &limits);
-    assert!(matches!(e, LoadError::Archive(ArchiveError::Limit { .. })), "{e:?}");
+    assert!(
+        matches!(e, LoadError::Archive(ArchiveError::Limit { .. })),
+        "{e:?}"
+    );
     assert!(e.to_string().contains("b.bin"), "{e}");
     // Under the limit it extracts.
     let ok = extract(
@@ -151,7 +154,10 @@ fn not_a_zip_and_missing_model_description() {
     std::fs::write(&z, "hello").expect("write");
     let e = validate(&z, &[]).expect_err("not a zip");
     println!("{e}");
-    assert!(matches!(e, LoadError::Archive(ArchiveError::Zip { .. })), "{e:?}");
+    assert!(
+        matches!(e, LoadError::Archive(ArchiveError::Zip { .. })),
+        "{e:?}"
+    );
 
     let z = d.path().join("empty.fmu");
     write_zip(&z, &[("resources/a.txt", Entry::File(b"x"))]);

@@ -361,7 +361,10 @@ fn missing_binary_and_unloadable_binary() {
     validate(&m, &[]).expect("validate does not load binaries");
     let e = mrsim::load::load(&m, &[]).expect_err("empty .so");
     println!("{e}");
-    assert!(matches!(e, LoadError::Fmu(FmuError::Library { .. })), "{e:?}");
+    assert!(
+        matches!(e, LoadError::Fmu(FmuError::Library { .. })),
+        "{e:?}"
+    );
     assert!(e.to_string().contains("m.so"));
     let _ = path(&m);
 }

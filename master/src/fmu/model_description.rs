@@ -394,7 +394,12 @@ impl Ctx<'_> {
         }
     }
 
-    fn bool_attr(&self, element: &str, attr: &str, v: &Option<String>) -> Result<bool, ModelDescriptionError> {
+    fn bool_attr(
+        &self,
+        element: &str,
+        attr: &str,
+        v: &Option<String>,
+    ) -> Result<bool, ModelDescriptionError> {
         match v.as_deref().map(str::trim) {
             None => Ok(false),
             Some("true" | "1") => Ok(true),
@@ -429,10 +434,12 @@ impl Ctx<'_> {
 fn convert(raw: raw::Md, file: &Path) -> Result<ModelDescription, ModelDescriptionError> {
     let cx = Ctx { file };
     let root = "fmiModelDescription";
-    let fmi_version = raw.fmi_version.ok_or_else(|| ModelDescriptionError::FmiVersion {
-        file: file.to_path_buf(),
-        found: None,
-    })?;
+    let fmi_version = raw
+        .fmi_version
+        .ok_or_else(|| ModelDescriptionError::FmiVersion {
+            file: file.to_path_buf(),
+            found: None,
+        })?;
     if !(fmi_version.trim() == "2.0" || fmi_version.trim().starts_with("2.0.")) {
         return Err(ModelDescriptionError::FmiVersion {
             file: file.to_path_buf(),
