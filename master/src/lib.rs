@@ -21,6 +21,7 @@ pub mod simulation;
 pub mod ssp;
 pub(crate) mod xml;
 
+pub use isolate::Isolated;
 pub use simulation::{Error, Simulation, SimulationBuilder};
 
 /// docs/mrsim.md, whose "Embedding mrsim in a Rust program" example runs as a doctest.

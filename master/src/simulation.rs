@@ -831,4 +831,218 @@ mod tests {
         assert!("a.b".parse::<ParamOverride>().is_err());
         assert!(".b=1".parse::<ParamOverride>().is_err());
     }
+
+    use crate::system::{Component, Connection};
+    use crate::unit::{Stepped, UnitError};
+    use std::cell::RefCell;
+    use std::rc::Rc;
+
+    /// y follows u with time constant 0.5 s (exact per step); vr 0 = u, 1 = y, 2 = a String
+    /// input. Logs terminate calls.
+    struct Lag {
+        u: f64,
+        y: f64,
+        log: Rc<RefCell<Vec<&'static str>>>,
+    }
+
+    impl Unit for Lag {
+        fn enter_initialization(&mut self, _: f64, _: Option<f64>) -> Result<(), UnitError> {
+            Ok(())
+        }
+        fn exit_initialization(&mut self) -> Result<(), UnitError> {
+            Ok(())
+        }
+        fn get_real(&mut self, vrs: &[u32], out: &mut [f64]) -> Result<(), UnitError> {
+            for (o, &vr) in out.iter_mut().zip(vrs) {
+                *o = if vr == 0 { self.u } else { self.y };
+            }
+            Ok(())
+        }
+        fn set_real(&mut self, _: &[u32], values: &[f64]) -> Result<(), UnitError> {
+            self.u = values[0];
+            Ok(())
+        }
+        fn get_integer(&mut self, _: &[u32], _: &mut [i32]) -> Result<(), UnitError> {
+            Ok(())
+        }
+        fn set_integer(&mut self, _: &[u32], _: &[i32]) -> Result<(), UnitError> {
+            Ok(())
+        }
+        fn get_boolean(&mut self, _: &[u32], _: &mut [bool]) -> Result<(), UnitError> {
+            Ok(())
+        }
+        fn set_boolean(&mut self, _: &[u32], _: &[bool]) -> Result<(), UnitError> {
+            Ok(())
+        }
+        fn get_string(&mut self, _: &[u32], _: &mut [String]) -> Result<(), UnitError> {
+            Ok(())
+        }
+        fn set_string(&mut self, _: &[u32], _: &[&str]) -> Result<(), UnitError> {
+            Ok(())
+        }
+        fn do_step(&mut self, _: f64, h: f64) -> Result<Stepped, UnitError> {
+            self.y = self.u + (self.y - self.u) * (-h / 0.5).exp();
+            Ok(Stepped::Done)
+        }
+        fn terminate(&mut self) -> Result<(), UnitError> {
+            self.log.borrow_mut().push("terminate");
+            Ok(())
+        }
+    }
+
+    type Log = Rc<RefCell<Vec<&'static str>>>;
+
+    /// `a` (period 1/10 s) feeds `b.u` (period 1/4 s); both lags, `a.u` unconnected.
+    fn two_lags(log: &Log) -> (System, Vec<Box<dyn Unit>>) {
+        let port = |name: &str, vr, ty| Port {
+            name: name.into(),
+            vr,
+            ty,
+            unit: None,
+        };
+        let lag = |name: &str, period| Component {
+            name: name.into(),
+            rate: Rate::Periodic(period),
+            inputs: vec![
+                port("u", 0, VarType::Real),
+                port("label", 2, VarType::String),
+            ],
+            outputs: vec![port("y", 1, VarType::Real)],
+            output_dependencies: vec![Some(vec![])],
+            parameters: vec![],
+        };
+        let system = System {
+            name: "lags".into(),
+            components: vec![
+                lag("a", Rational::new(1, 10).unwrap()),
+                lag("b", Rational::new(1, 4).unwrap()),
+            ],
+            connections: vec![Connection {
+                from: (0, 0),
+                to: (1, 0),
+            }],
+            start_time: Rational::integer(0),
+            stop_time: Some(Rational::integer(2)),
+        };
+        let unit = || -> Box<dyn Unit> {
+            Box::new(Lag {
+                u: 0.0,
+                y: 0.0,
+                log: Rc::clone(log),
+            })
+        };
+        (system, vec![unit(), unit()])
+    }
+
+    fn r(n: i64, d: i64) -> Rational {
+        Rational::new(n, d).unwrap()
+    }
+
+    #[test]
+    fn stepping_setting_and_running_match_the_closed_form() {
+        let log = Log::default();
+        let (system, units) = two_lags(&log);
+        let mut sim = Simulation::from_system(system, units).build().unwrap();
+        // Defaults: the file's stop (2 s), the shortest period as output interval.
+        assert_eq!(sim.schedule().stop, Rational::integer(2));
+        assert_eq!(sim.schedule().output_interval, r(1, 10));
+        assert_eq!(sim.time(), 0.0);
+        // 0.33 is no instant: the last one at or before it is 0.3 s.
+        assert!(!sim.step_until(r(33, 100)).unwrap());
+        assert_eq!(sim.time(), 0.3);
+        assert_eq!(sim.get("a.y").unwrap(), Value::Real(0.0));
+        sim.set("a.u", 1.0).unwrap();
+        // Resumable: 0.3 again is no step; then on to 1.3 s.
+        sim.step_until(r(3, 10)).unwrap();
+        assert_eq!(sim.time(), 0.3);
+        sim.step_until(r(13, 10)).unwrap();
+        let a = sim.get_real("a.y").unwrap();
+        assert!((a - (1.0 - (-2.0f64).exp())).abs() < 1e-12, "{a}");
+        // b.u holds a.y as sampled at b's last point, 1.25 s.
+        let b_u = sim.get_real("b.u").unwrap();
+        let a_held = 1.0 - (-2.0f64 * 0.9).exp(); // a.y at 1.2 s, sampled and held
+        assert!((b_u - a_held).abs() < 1e-12, "{b_u} vs {a_held}");
+        let stats = sim.run().unwrap();
+        assert!(sim.is_ended());
+        assert_eq!(stats.samples, 21);
+        let rec = sim.into_recorder().unwrap();
+        assert!(rec.finished);
+        let a = rec.column("a.y").unwrap();
+        assert!((a[20] - (1.0 - (-2.0f64 * 1.7).exp())).abs() < 1e-12);
+        assert_eq!(*log.borrow(), ["terminate", "terminate"]);
+    }
+
+    #[test]
+    fn names_are_checked_and_errors_typed() {
+        let log = Log::default();
+        let (system, units) = two_lags(&log);
+        let mut sim = Simulation::from_system(system, units).build().unwrap();
+        let e = sim.set("a.nothing", 1.0).unwrap_err();
+        assert!(matches!(e, Error::UnknownVariable { .. }), "{e}");
+        assert!(matches!(sim.get("c.y"), Err(Error::UnknownVariable { .. })));
+        let e = sim.set("a.y", 1.0).unwrap_err();
+        assert!(matches!(e, Error::NotAnInput { .. }), "{e}");
+        let e = sim.set("b.u", 1.0).unwrap_err();
+        assert_eq!(
+            e.to_string(),
+            "input `b.u` is connected to `a.y`; only unconnected inputs are set"
+        );
+        let e = sim.set("a.u", 1).unwrap_err();
+        assert!(
+            matches!(
+                e,
+                Error::WrongType {
+                    expected: VarType::Real,
+                    given: VarType::Integer,
+                    ..
+                }
+            ),
+            "{e}"
+        );
+        sim.set("a.label", "text").unwrap();
+        let e = Simulation::from_system(two_lags(&log).0, Vec::new())
+            .param("a.u", "1")
+            .build()
+            .unwrap_err();
+        assert!(matches!(e, Error::ParamsWithoutFile { .. }), "{e}");
+        // Units that do not match the system: a run error naming the system.
+        let mut bad = Simulation::from_system(two_lags(&log).0, Vec::new())
+            .build()
+            .unwrap();
+        let e = bad.run().unwrap_err();
+        assert!(
+            e.to_string()
+                .starts_with("system `lags`: simulation failed: 0 units"),
+            "{e}"
+        );
+        assert!(bad.is_ended());
+    }
+
+    #[test]
+    fn stop_and_drop_end_the_run_cleanly() {
+        let log = Log::default();
+        let (system, units) = two_lags(&log);
+        let mut sim = Simulation::from_system(system, units)
+            .signals(["a.y"])
+            .build()
+            .unwrap();
+        sim.step_until(r(1, 2)).unwrap();
+        sim.stop().unwrap();
+        assert!(sim.is_ended());
+        assert_eq!(*log.borrow(), ["terminate", "terminate"]);
+        // Nothing more happens once ended.
+        assert!(sim.step_until(Rational::integer(2)).unwrap());
+        assert!(matches!(sim.set("a.u", 1.0), Err(Error::Ended { .. })));
+        let rec = sim.into_recorder().unwrap();
+        assert!(rec.finished);
+        assert_eq!(rec.time.len(), 6);
+        assert_eq!(log.borrow().len(), 2);
+
+        let log = Log::default();
+        let (system, units) = two_lags(&log);
+        let mut sim = Simulation::from_system(system, units).build().unwrap();
+        sim.step_until(r(1, 5)).unwrap();
+        drop(sim);
+        assert_eq!(*log.borrow(), ["terminate", "terminate"]);
+    }
 }
