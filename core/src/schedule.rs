@@ -184,11 +184,6 @@ pub struct Schedule {
 /// The largest power of two below which every integer is an exact f64.
 const EXACT_INT: i128 = 1 << 53;
 
-/// gcd of two tick counts (through the one integer gcd, [`gcd_i128`]).
-fn gcd_u64(a: u64, b: u64) -> u64 {
-    // The gcd of two u64 is at most the larger of them, so it fits.
-    gcd_i128(i128::from(a), i128::from(b)) as u64
-}
 
 /// `x / tick` as a non-negative tick count, or an overflow error naming `what`.
 fn ticks_of(x: Rational, tick: Rational, what: &str) -> Result<u64, ScheduleError> {
@@ -249,7 +244,8 @@ impl Schedule {
         for p in period_ticks.iter().flatten() {
             hyper = Some(match hyper {
                 None => *p,
-                Some(h) => (h / gcd_u64(h, *p))
+                // The gcd of two u64 is at most the larger one, so it fits in u64.
+                Some(h) => (h / gcd_i128(h.into(), (*p).into()) as u64)
                     .checked_mul(*p)
                     .ok_or_else(|| ScheduleError::Overflow("the hyperperiod".into()))?,
             });
@@ -443,7 +439,7 @@ fn participation(
         .iter()
         .flatten()
         .copied()
-        .reduce(gcd_u64)
+        .reduce(|a, b| gcd_i128(a.into(), b.into()) as u64)
         .unwrap_or(output_ticks);
     // Clusters of continuous components joined by connections (union-find).
     let mut parent: Vec<usize> = (0..n).collect();
