@@ -184,7 +184,6 @@ pub struct Schedule {
 /// The largest power of two below which every integer is an exact f64.
 const EXACT_INT: i128 = 1 << 53;
 
-
 /// `x / tick` as a non-negative tick count, or an overflow error naming `what`.
 fn ticks_of(x: Rational, tick: Rational, what: &str) -> Result<u64, ScheduleError> {
     x.ratio_integer(tick)
