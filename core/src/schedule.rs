@@ -14,7 +14,7 @@
 //! - a continuous component (jacobi), on the base grid (gcd of the periods, or the output
 //!   interval when nothing is periodic) and at the stop.
 
-use crate::rational::Rational;
+use crate::rational::{Rational, gcd_i128};
 use crate::system::{Rate, System};
 
 /// Which co-simulation algorithm the runner uses.
@@ -184,22 +184,6 @@ pub struct Schedule {
 /// The largest power of two below which every integer is an exact f64.
 const EXACT_INT: i128 = 1 << 53;
 
-fn gcd_u64(mut a: u64, mut b: u64) -> u64 {
-    while b != 0 {
-        (a, b) = (b, a % b);
-    }
-    a
-}
-
-fn gcd_i128(mut a: i128, mut b: i128) -> i128 {
-    a = a.abs();
-    b = b.abs();
-    while b != 0 {
-        (a, b) = (b, a % b);
-    }
-    a
-}
-
 /// `x / tick` as a non-negative tick count, or an overflow error naming `what`.
 fn ticks_of(x: Rational, tick: Rational, what: &str) -> Result<u64, ScheduleError> {
     x.ratio_integer(tick)
@@ -220,7 +204,7 @@ impl Schedule {
         algorithm: Algorithm,
     ) -> Result<Self, ScheduleError> {
         let start = system.start_time;
-        if stop.num() as i128 * start.den() as i128 <= start.num() as i128 * stop.den() as i128 {
+        if stop <= start {
             return Err(ScheduleError::StopNotAfterStart { start, stop });
         }
         if output_interval.num() <= 0 {
@@ -259,18 +243,18 @@ impl Schedule {
         for p in period_ticks.iter().flatten() {
             hyper = Some(match hyper {
                 None => *p,
-                Some(h) => (h / gcd_u64(h, *p))
+                // The gcd of two u64 is at most the larger one, so it fits in u64.
+                Some(h) => (h / gcd_i128(h.into(), (*p).into()) as u64)
                     .checked_mul(*p)
                     .ok_or_else(|| ScheduleError::Overflow("the hyperperiod".into()))?,
             });
         }
         let hyperperiod = match hyper {
             Some(h) => Some(
-                Rational::new(
-                    i64::try_from(h as i128 * tick.num() as i128).map_err(|_| overflow())?,
-                    tick.den(),
-                )
-                .map_err(|_| overflow())?,
+                i64::try_from(h)
+                    .ok()
+                    .and_then(|h| tick.checked_mul(Rational::integer(h)))
+                    .ok_or_else(overflow)?,
             ),
             None => None,
         };
@@ -454,7 +438,7 @@ fn participation(
         .iter()
         .flatten()
         .copied()
-        .reduce(gcd_u64)
+        .reduce(|a, b| gcd_i128(a.into(), b.into()) as u64)
         .unwrap_or(output_ticks);
     // Clusters of continuous components joined by connections (union-find).
     let mut parent: Vec<usize> = (0..n).collect();
