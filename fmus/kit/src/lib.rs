@@ -71,6 +71,11 @@ pub fn check_model<M: Model>(model_identifier: &str) -> Result<(), String> {
     Ok(())
 }
 
+/// modelDescription.xml of `M` exported as `model_identifier` (what `export_fmi2!` packages).
+pub fn model_description<M: Model>(model_identifier: &str) -> Result<String, String> {
+    xml::model_description(model_identifier, &M::INFO, M::VARIABLES)
+}
+
 /// Export `$model` (a type implementing [`Model`]) as an FMI 2.0 Co-Simulation FMU whose
 /// modelIdentifier is the crate name. Use once per cdylib crate, at the crate root.
 #[macro_export]
