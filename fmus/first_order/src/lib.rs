@@ -8,15 +8,16 @@
 //! y' = (u - y) / T_c, discretised exactly for u held over [t, t + h]:
 //! y(t + h) = u + (y(t) - u) exp(-h / T_c).
 
-use fmu_kit::{
-    Model, ModelError, ModelInfo, StateReader, StateWriter, Values, Variable, export_fmi2,
-};
+use fmu_kit::{Model, ModelError, ModelInfo, Values, Variable, export_fmi2, read};
 
-const T_C: u32 = 0;
-const Y0: u32 = 1;
-const U: u32 = 2;
-const Y: u32 = 3;
-const DEBUG_PANIC_AT_STEP: u32 = 4;
+fmu_kit::table! { TABLE {
+    T_C = real("T_c", 0).parameter().start(1.0).unit("s").desc("Time constant (> 0)");
+    Y0 = real("y0", 1).parameter().start(0.0).desc("Initial output");
+    U = real("u", 2).input().start(0.0).desc("Input, held over each step");
+    Y = real("y", 3).output().no_feedthrough().desc("Output (the state)");
+    DEBUG_PANIC_AT_STEP = integer("debug_panic_at_step", 4).parameter().start_int(0)
+        .desc("Test hook: panic inside step number k (0 = never)");
+}}
 
 /// The first-order lag.
 #[derive(Clone, Debug)]
@@ -34,29 +35,9 @@ impl Model for FirstOrder {
     )
     .step_hint(1e-3);
 
-    const VARIABLES: &'static [Variable] = &[
-        Variable::real("T_c", T_C)
-            .parameter()
-            .start(1.0)
-            .unit("s")
-            .desc("Time constant (> 0)"),
-        Variable::real("y0", Y0)
-            .parameter()
-            .start(0.0)
-            .desc("Initial output"),
-        Variable::real("u", U)
-            .input()
-            .start(0.0)
-            .desc("Input, held over each step"),
-        Variable::real("y", Y)
-            .output()
-            .no_feedthrough()
-            .desc("Output (the state)"),
-        Variable::integer("debug_panic_at_step", DEBUG_PANIC_AT_STEP)
-            .parameter()
-            .start_int(0)
-            .desc("Test hook: panic inside step number k (0 = never)"),
-    ];
+    const VARIABLES: &'static [Variable] = fmu_kit::variables![TABLE];
+
+    type State = (f64, i64);
 
     fn new(p: &Values) -> Result<Self, ModelError> {
         let t_c = p.real(T_C);
@@ -84,17 +65,15 @@ impl Model for FirstOrder {
     }
 
     fn get_real(&self, vr: u32) -> Option<f64> {
-        (vr == Y).then_some(self.y)
+        read!(vr; Y => self.y)
     }
 
-    fn save_state(&self, w: &mut StateWriter) {
-        w.f64(self.y);
-        w.u64(self.steps as u64);
+    fn state(&self) -> (f64, i64) {
+        (self.y, self.steps)
     }
 
-    fn load_state(&mut self, r: &mut StateReader<'_>) -> Result<(), ModelError> {
-        self.y = r.f64()?;
-        self.steps = r.u64()? as i64;
+    fn restore(&mut self, (y, steps): (f64, i64)) -> Result<(), ModelError> {
+        (self.y, self.steps) = (y, steps);
         Ok(())
     }
 }

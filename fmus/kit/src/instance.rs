@@ -24,7 +24,7 @@ pub const TIME_TOLERANCE: f64 = 1e-9;
 pub const TICK_TOLERANCE: f64 = 1e-6;
 
 const STATE_MAGIC: &[u8; 8] = b"DCFMUKIT";
-const STATE_FORMAT: u64 = 2;
+const STATE_FORMAT: u64 = 3;
 
 /// `%.17g` of C: 17 significant digits, trailing zeros removed.
 pub fn g17(x: f64) -> String {
@@ -358,7 +358,7 @@ impl<M: Model> Instance<M> {
         };
         self.fail(format!(
             "{func}: variable {} (vr {vr}) is of type {}, not {}",
-            var.name,
+            var.name(),
             type_name(var.ty),
             type_name(ty)
         ))
@@ -412,11 +412,12 @@ impl<M: Model> Instance<M> {
         match refresh {
             Some((e, true)) => self.model_failed(e),
             Some((e, false)) => self.fail(e),
-            None if var.is_settable() => self.fail(format!("{func}: {} has no value", var.name)),
+            None if var.is_settable() => self.fail(format!("{func}: {} has no value", var.name())),
             None if self.model.is_none() => self.fail(format!("{func}: no model")),
             None => self.fail(format!(
                 "{func}: the model gives no value for variable {} (vr {})",
-                var.name, var.vr
+                var.name(),
+                var.vr
             )),
         }
     }
@@ -466,7 +467,7 @@ impl<M: Model> Instance<M> {
         if !var.is_settable() {
             return self.fail(format!(
                 "{func}: variable {} (vr {}) is {} and cannot be set",
-                var.name,
+                var.name(),
                 var.vr,
                 causality_name(var.causality)
             ));
@@ -477,14 +478,14 @@ impl<M: Model> Instance<M> {
         {
             return self.fail(format!(
                 "{func}: variable {} (vr {}): value {} is not finite",
-                var.name,
+                var.name(),
                 var.vr,
                 g17(x)
             ));
         }
         self.fail(format!(
             "{func}: variable {} (vr {}) is a fixed parameter and cannot be set after initialization (value {})",
-            var.name,
+            var.name(),
             var.vr,
             value_text(v)
         ))
@@ -545,7 +546,7 @@ impl<M: Model> Instance<M> {
                         if let Some(old) = old {
                             self.values.set(vr, old);
                         }
-                        let name = M::VARIABLES[e.var as usize].name;
+                        let name = M::VARIABLES[e.var as usize].name();
                         return self.fail(format!(
                             "{func}: variable {name} rejected value {}: {err}",
                             value_text(v)
@@ -787,7 +788,7 @@ impl<M: Model> Instance<M> {
             w.bool(m.is_some());
             if let Some(m) = m {
                 let mut mw = StateWriter::new();
-                m.save_state(&mut mw);
+                crate::Persist::save(&m.state(), &mut mw);
                 let bytes = mw.into_bytes();
                 w.u64(bytes.len() as u64);
                 w.bytes(&bytes);
@@ -855,7 +856,8 @@ impl<M: Model> Instance<M> {
             }
             let mut mr = StateReader::new(r.bytes(len as usize).map_err(e)?);
             let mut m = M::new(&values).map_err(e)?;
-            m.load_state(&mut mr).map_err(e)?;
+            let state = <M::State as crate::Persist>::load(&mut mr).map_err(e)?;
+            m.restore(state).map_err(e)?;
             if mr.remaining() != 0 {
                 return Err(format!(
                     "{} unread bytes after the model state",

@@ -41,6 +41,7 @@ mod clock;
 mod instance;
 mod log;
 mod model;
+mod persist;
 
 #[doc(hidden)]
 pub mod export;
@@ -50,10 +51,64 @@ pub mod xml;
 
 pub use clock::{TickClock, exact_fraction};
 pub use instance::{TICK_TOLERANCE, TIME_TOLERANCE, g17};
-pub use model::{Model, ModelError, StateReader, StateWriter, Values};
+pub use model::{Model, ModelError, StateReader, StateWriter, Values, Vr, Vrs};
+pub use persist::{Component, Persist};
 pub use table::{
-    Causality, Initial, ModelInfo, Period, Rate, Unit, Value, VarType, Variability, Variable,
+    Causality, Deps, Initial, ModelInfo, Period, Rate, Shape, Unit, Value, VarType, Variability,
+    Variable,
 };
+
+/// The table entries (each part a `&[Variable]` of scalars and arrays), in order, expanded to
+/// the `&'static [Variable]` of scalars that `Model::VARIABLES` is:
+/// `const VARIABLES: &'static [Variable] = fmu_kit::variables![&[T_C, THETA], &block(11)];`
+#[macro_export]
+macro_rules! variables {
+    ($($part:expr),* $(,)?) => {{
+        const PARTS: &[&[$crate::Variable]] = &[$($part),*];
+        &$crate::table::expand::<{ $crate::table::count(PARTS) }>(PARTS)
+    }};
+}
+
+/// The variable table of an FMU crate, written once: each line declares a handle (a
+/// `const` [`Variable`], scalar or array) with its value reference, and `$table` lists them
+/// in order, the part that [`variables!`] expands:
+///
+/// ```
+/// fmu_kit::table! { PART {
+///     T_C = real("T_c", 0).parameter().start(1.0).unit("s").desc("Time constant (> 0)");
+///     THETA = real("theta", 1).vector(3).input().start(0.0).unit("rad").desc("Joint angle {i}");
+///     THETA_M = real("theta_m", 4).vector(3).sampled().depends_elementwise(&THETA).unit("rad");
+/// }}
+/// const VARIABLES: &[fmu_kit::Variable] = fmu_kit::variables![PART];
+/// assert_eq!(VARIABLES[6].name(), "theta_m[3]");
+/// assert_eq!((VARIABLES[6].vr, THETA_M.index_of(6)), (6, Some(2)));
+/// assert_eq!(VARIABLES[3].description(), "Joint angle 3");
+/// ```
+#[macro_export]
+macro_rules! table {
+    ($vis:vis $table:ident {
+        $($name:ident = $ctor:ident ( $($args:tt)* ) $(. $m:ident ( $($margs:tt)* ))* ;)*
+    }) => {
+        $($vis const $name: $crate::Variable = $crate::Variable::$ctor($($args)*) $(.$m($($margs)*))*;)*
+        $vis const $table: &[$crate::Variable] = &[$($name),*];
+    };
+}
+
+/// The value of output `vr` from the handle it belongs to:
+/// `fmu_kit::read!(vr; THETA_M => self.theta_m, KAPPA => self.kappa())` gives
+/// `Option<T>`, element `vr - THETA_M.vr` of the first entry that holds `vr` (row-major for a
+/// matrix, see [`Component`]); only that arm's expression is evaluated.
+#[macro_export]
+macro_rules! read {
+    ($vr:expr; $($var:expr => $value:expr),+ $(,)?) => {{
+        let vr: u32 = $vr;
+        $(if let Some(k) = $var.index_of(vr) {
+            $crate::Component::component(&$value, k)
+        } else)+ {
+            None
+        }
+    }};
+}
 
 #[cfg(test)]
 mod tests;

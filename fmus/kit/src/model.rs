@@ -1,7 +1,54 @@
-//! The trait an FMU crate implements, the values the kit hands it, and the byte helpers for
-//! FMU-state serialisation.
+//! The trait an FMU crate implements, the values the kit hands it, and the byte layer of
+//! FMU-state serialisation (values go through [`crate::Persist`]).
 
+use crate::persist::Persist;
 use crate::table::{ModelInfo, Value, VarType, Variable};
+
+/// Something that names a value reference: a table entry (the handle) or a plain `u32`.
+pub trait Vr: Copy {
+    /// The value reference (of the first element, for an array entry).
+    fn vr(self) -> u32;
+}
+
+impl Vr for u32 {
+    #[inline]
+    fn vr(self) -> u32 {
+        self
+    }
+}
+
+impl Vr for Variable {
+    #[inline]
+    fn vr(self) -> u32 {
+        self.vr
+    }
+}
+
+/// `N` value references: `[u32; N]` or an array entry of `N` elements.
+pub trait Vrs<const N: usize>: Copy {
+    /// The value references, in element order.
+    fn vrs(self) -> [u32; N];
+}
+
+impl<const N: usize> Vrs<N> for [u32; N] {
+    #[inline]
+    fn vrs(self) -> [u32; N] {
+        self
+    }
+}
+
+impl<const N: usize> Vrs<N> for Variable {
+    #[inline]
+    fn vrs(self) -> [u32; N] {
+        assert!(
+            self.len() as usize == N,
+            "Values: {} has {} elements, not {N}",
+            self.name,
+            self.len()
+        );
+        std::array::from_fn(|k| self.vr + k as u32)
+    }
+}
 
 /// A model error: one sentence naming the variable, the value and the time
 /// ("T_c must be > 0 and finite, but was -1."). The kit logs it with the instance name and
@@ -92,7 +139,8 @@ impl Values {
 
     /// Real parameter or input `vr`. Panics (-> fmi2Fatal) if the table has no such known.
     #[inline]
-    pub fn real(&self, vr: u32) -> f64 {
+    pub fn real(&self, var: impl Vr) -> f64 {
+        let vr = var.vr();
         match self.get(vr) {
             Some(Value::Real(x)) => x,
             _ => self.wrong(vr, VarType::Real),
@@ -101,7 +149,8 @@ impl Values {
 
     /// Integer parameter or input `vr`.
     #[inline]
-    pub fn integer(&self, vr: u32) -> i32 {
+    pub fn integer(&self, var: impl Vr) -> i32 {
+        let vr = var.vr();
         match self.get(vr) {
             Some(Value::Integer(x)) => x,
             _ => self.wrong(vr, VarType::Integer),
@@ -110,16 +159,34 @@ impl Values {
 
     /// Boolean parameter or input `vr`.
     #[inline]
-    pub fn boolean(&self, vr: u32) -> bool {
+    pub fn boolean(&self, var: impl Vr) -> bool {
+        let vr = var.vr();
         match self.get(vr) {
             Some(Value::Boolean(x)) => x,
             _ => self.wrong(vr, VarType::Boolean),
         }
     }
 
-    /// Several Reals at once, e.g. `let tau = v.reals([TAU1, TAU2, TAU3]);`.
-    pub fn reals<const N: usize>(&self, vrs: [u32; N]) -> [f64; N] {
-        vrs.map(|vr| self.real(vr))
+    /// Several Reals at once, row-major for a matrix: `let tau: [f64; 3] = v.reals(TAU);`
+    /// (an entry of 3 elements) or `v.reals([TAU1, TAU2, TAU3])`.
+    pub fn reals<const N: usize>(&self, vrs: impl Vrs<N>) -> [f64; N] {
+        vrs.vrs().map(|vr| self.real(vr))
+    }
+
+    /// A vector entry (or `N` value references) as an nalgebra vector: `v.vector(THETA)`.
+    pub fn vector<const N: usize>(&self, vrs: impl Vrs<N>) -> nalgebra::SVector<f64, N> {
+        self.reals(vrs).into()
+    }
+
+    /// A 3 x 3 matrix entry, read row-major as the table names `R[i,j]`.
+    pub fn matrix3(&self, var: Variable) -> nalgebra::Matrix3<f64> {
+        nalgebra::Matrix3::from_row_slice(&self.reals::<9>(var))
+    }
+
+    /// The choice for Integer parameter `var`: the `T` paired with its value, or `Err(value)`.
+    pub fn choice<T: Copy>(&self, var: impl Vr, choices: &[(i32, T)]) -> Result<T, i32> {
+        let k = self.integer(var);
+        choices.iter().find(|c| c.0 == k).map(|c| c.1).ok_or(k)
     }
 }
 
@@ -190,15 +257,20 @@ pub trait Model: Clone + Send + Sized + 'static {
         Self::INFO.period()
     }
 
-    /// Write every piece of state that `initialize`, `step`, `outputs` or `tune` change.
-    /// Parameters and inputs are saved by the kit.
-    fn save_state(&self, w: &mut StateWriter);
+    /// Every piece of state that `initialize`, `step`, `outputs` or `tune` change, as a value
+    /// the kit serialises ([`Persist`]: numbers, arrays, tuples, `Option`, `Vec`, nalgebra
+    /// matrices). Parameters and inputs are saved by the kit. `()` for a stateless model.
+    type State: Persist;
 
-    /// Read back what `save_state` wrote, into a model fresh from `new` (same values).
-    fn load_state(&mut self, r: &mut StateReader<'_>) -> Result<(), ModelError>;
+    /// The state now.
+    fn state(&self) -> Self::State;
+
+    /// Put back what `state` returned, into a model fresh from `new` (same values).
+    /// `Err` for a state this model cannot hold (the kit rejects the serialized bytes).
+    fn restore(&mut self, state: Self::State) -> Result<(), ModelError>;
 }
 
-/// Little-endian byte writer for [`Model::save_state`].
+/// Little-endian byte writer of a serialized FMU state ([`crate::Persist`]).
 #[derive(Default, Debug)]
 pub struct StateWriter {
     buf: Vec<u8>,
@@ -232,11 +304,6 @@ impl StateWriter {
     /// One bool.
     pub fn bool(&mut self, x: bool) {
         self.bytes(&[x as u8]);
-    }
-    /// A slice of f64 with its length.
-    pub fn f64s(&mut self, xs: &[f64]) {
-        self.u64(xs.len() as u64);
-        xs.iter().for_each(|&x| self.f64(x));
     }
 }
 
@@ -295,29 +362,5 @@ impl<'a> StateReader<'a> {
                 "serialized FMU state: bad bool byte {b}"
             ))),
         }
-    }
-    /// A slice written by [`StateWriter::f64s`], into `out` (its length must match).
-    pub fn f64s_into(&mut self, out: &mut [f64]) -> Result<(), ModelError> {
-        let n = self.u64()?;
-        if n != out.len() as u64 {
-            return Err(ModelError(format!(
-                "serialized FMU state: expected {} values but found {n}",
-                out.len()
-            )));
-        }
-        out.iter_mut().try_for_each(|x| {
-            *x = self.f64()?;
-            Ok(())
-        })
-    }
-    /// A slice written by [`StateWriter::f64s`], as a new Vec.
-    pub fn f64s(&mut self) -> Result<Vec<f64>, ModelError> {
-        let n = self.u64()?;
-        if n > (self.remaining() / 8) as u64 {
-            return Err(ModelError(format!(
-                "serialized FMU state: {n} values do not fit"
-            )));
-        }
-        (0..n).map(|_| self.f64()).collect()
     }
 }

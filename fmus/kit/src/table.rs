@@ -78,13 +78,53 @@ impl Value {
     }
 }
 
-/// One scalar variable. Build it with the `const` builders:
-/// `Variable::real("T_c", VR_TC).parameter().start(1.0).unit("s").desc("time constant")`.
+/// The shape of a table entry: one scalar, a vector `x[1..n]` or a matrix `R[r x c]`
+/// (elements `R[1,1]`, `R[1,2]`, … row-major). The kit expands an array into consecutive
+/// scalars (value references `vr`, `vr + 1`, …); every element keeps the shape and its index,
+/// so an FMI 3.0 exporter can write the array back as one variable with `<Dimension>`s.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Shape {
+    /// One scalar.
+    Scalar,
+    /// `name[1]` … `name[n]`.
+    Vector(u32),
+    /// `name[1,1]` … `name[r,c]`, row-major.
+    Matrix(u32, u32),
+}
+
+impl Shape {
+    /// Number of scalar elements.
+    pub const fn len(self) -> u32 {
+        match self {
+            Shape::Scalar => 1,
+            Shape::Vector(n) => n,
+            Shape::Matrix(r, c) => r * c,
+        }
+    }
+    /// Always false (an entry has at least one element); for clippy's `len` convention.
+    pub const fn is_empty(self) -> bool {
+        self.len() == 0
+    }
+}
+
+/// What an output depends on at the same instant (by handle: the table entries themselves).
+#[derive(Clone, Copy, Debug)]
+pub enum Deps {
+    /// Every element of every entry listed (`&[]`: no direct feedthrough).
+    On(&'static [Variable]),
+    /// Element k of this output depends on element k of the entry (same length).
+    Elementwise(&'static Variable),
+}
+
+/// One table entry: a scalar, vector or matrix variable. Build it with the `const` builders:
+/// `Variable::real("T_c", 0).parameter().start(1.0).unit("s").desc("time constant")`,
+/// `Variable::real("theta", 1).vector(3).input().start(0.0).desc("Joint angle {i}")`.
+/// The const itself is the handle: `v.real(T_C)`, `v.reals(THETA)`, `.depends_on(&[THETA])`.
 #[derive(Clone, Copy, Debug)]
 pub struct Variable {
-    /// Structured name, e.g. `theta[1]`, `R[1,2]`.
+    /// Name (of the array for an array entry: `theta`; the elements print as `theta[1]`).
     pub name: &'static str,
-    /// Value reference, unique over the whole table (all types).
+    /// Value reference (of the first element for an array), unique over the whole table.
     pub vr: u32,
     /// Data type.
     pub ty: VarType,
@@ -96,13 +136,22 @@ pub struct Variable {
     pub initial: Option<Initial>,
     /// Start value; must have the variable's type.
     pub start: Option<Value>,
+    /// Real start value per element of an array (overrides `start` in the expansion).
+    pub starts: Option<&'static [f64]>,
     /// Unit name (Real only), declared in UnitDefinitions.
     pub unit: Option<&'static str>,
-    /// One-line description.
+    /// One-line description; in an array, `{i}` becomes the element number and `{x}` the
+    /// axis x, y, z.
     pub description: &'static str,
-    /// Outputs only: names of the inputs this output depends on at the same instant.
-    /// `None` = not declared (depends on every input), `Some(&[])` = no direct feedthrough.
-    pub dependencies: Option<&'static [&'static str]>,
+    /// Per-element descriptions of an array (overrides `description`).
+    pub descriptions: Option<&'static [&'static str]>,
+    /// Outputs only: the inputs this output depends on at the same instant.
+    /// `None` = not declared (depends on every input), `Some(On(&[]))` = no direct feedthrough.
+    pub dependencies: Option<Deps>,
+    /// Shape of the entry this element belongs to.
+    pub shape: Shape,
+    /// 0-based element index within the entry (0 for a scalar).
+    pub element: u32,
 }
 
 impl Variable {
@@ -119,9 +168,13 @@ impl Variable {
             },
             initial: None,
             start: None,
+            starts: None,
             unit: None,
             description: "",
+            descriptions: None,
             dependencies: None,
+            shape: Shape::Scalar,
+            element: 0,
         }
     }
     /// A Real variable (local, continuous until a causality builder says otherwise).
@@ -135,6 +188,16 @@ impl Variable {
     /// A Boolean variable (local, discrete).
     pub const fn boolean(name: &'static str, vr: u32) -> Self {
         Self::new(name, vr, VarType::Boolean)
+    }
+    /// A vector `name[1..n]`, value references `vr .. vr + n`.
+    pub const fn vector(mut self, n: u32) -> Self {
+        self.shape = Shape::Vector(n);
+        self
+    }
+    /// A matrix `name[1,1] .. name[rows,cols]`, row-major, value references `vr + cols (i-1) + (j-1)`.
+    pub const fn matrix(mut self, rows: u32, cols: u32) -> Self {
+        self.shape = Shape::Matrix(rows, cols);
+        self
     }
     /// Fixed parameter (set before initialisation only), `initial="exact"`; needs a start.
     pub const fn parameter(mut self) -> Self {
@@ -168,6 +231,10 @@ impl Variable {
         self.initial = Some(Initial::Calculated);
         self
     }
+    /// Output sampled at communication points: `output()` with discrete variability.
+    pub const fn sampled(self) -> Self {
+        self.output().variability(Variability::Discrete)
+    }
     /// Local variable, `initial="calculated"`.
     pub const fn local(mut self) -> Self {
         self.causality = Causality::Local;
@@ -191,10 +258,15 @@ impl Variable {
         self.initial = Some(i);
         self
     }
-    /// Real start value.
+    /// Real start value (of every element of an array).
     pub const fn start(mut self, v: f64) -> Self {
         self.start = Some(Value::Real(v));
         self
+    }
+    /// Real start values, one per element of an array.
+    pub const fn starts(mut self, v: &'static [f64]) -> Self {
+        self.starts = Some(v);
+        self.start(v[0])
     }
     /// Integer start value.
     pub const fn start_int(mut self, v: i32) -> Self {
@@ -211,14 +283,24 @@ impl Variable {
         self.unit = Some(u);
         self
     }
-    /// Description.
+    /// Description (a template for an array: `{i}` element number, `{x}` axis).
     pub const fn desc(mut self, d: &'static str) -> Self {
         self.description = d;
         self
     }
-    /// Output depends (at the same instant) on exactly these inputs.
-    pub const fn depends_on(mut self, inputs: &'static [&'static str]) -> Self {
-        self.dependencies = Some(inputs);
+    /// One description per element of an array.
+    pub const fn descs(mut self, d: &'static [&'static str]) -> Self {
+        self.descriptions = Some(d);
+        self
+    }
+    /// Output depends (at the same instant) on exactly every element of these inputs.
+    pub const fn depends_on(mut self, inputs: &'static [Variable]) -> Self {
+        self.dependencies = Some(Deps::On(inputs));
+        self
+    }
+    /// Output element k depends on element k of `input` only.
+    pub const fn depends_elementwise(mut self, input: &'static Variable) -> Self {
+        self.dependencies = Some(Deps::Elementwise(input));
         self
     }
     /// Output is state: no direct feedthrough (`dependencies=""`).
@@ -226,10 +308,109 @@ impl Variable {
         self.depends_on(&[])
     }
 
+    /// Number of scalar elements.
+    pub const fn len(&self) -> u32 {
+        self.shape.len()
+    }
+    /// Always false; for clippy's `len` convention.
+    pub const fn is_empty(&self) -> bool {
+        self.shape.is_empty()
+    }
+    /// Element k (0-based) of this entry, as the kit expands it.
+    pub const fn at(&self, k: u32) -> Variable {
+        let mut e = *self;
+        e.vr = self.vr + k;
+        e.element = k;
+        if let Some(starts) = self.starts {
+            e.start = Some(Value::Real(starts[k as usize]));
+        }
+        e
+    }
+    /// The 0-based element of this entry whose value reference is `vr`, if any.
+    #[inline]
+    pub const fn index_of(&self, vr: u32) -> Option<usize> {
+        if vr >= self.vr && vr - self.vr < self.len() {
+            Some((vr - self.vr) as usize)
+        } else {
+            None
+        }
+    }
+    /// The value references of the elements.
+    pub fn vrs(&self) -> impl Iterator<Item = u32> + use<> {
+        self.vr..self.vr + self.len()
+    }
+    /// Structured name of this element: `theta`, `theta[2]` or `R[1,3]`.
+    pub fn name(&self) -> String {
+        let k = self.element;
+        match self.shape {
+            Shape::Scalar => self.name.to_owned(),
+            Shape::Vector(_) => format!("{}[{}]", self.name, k + 1),
+            Shape::Matrix(_, c) => format!("{}[{},{}]", self.name, k / c + 1, k % c + 1),
+        }
+    }
+    /// Description of this element (the template filled in, or its own line).
+    pub fn description(&self) -> String {
+        let k = self.element as usize;
+        if let Some(d) = self.descriptions {
+            return d.get(k).copied().unwrap_or("").to_owned();
+        }
+        if self.shape == Shape::Scalar {
+            return self.description.to_owned();
+        }
+        let axis = ["x", "y", "z"].get(k).copied().unwrap_or("");
+        self.description
+            .replace("{i}", &(k + 1).to_string())
+            .replace("{x}", axis)
+    }
+    /// Value references of the inputs this element depends on (`None`: not declared).
+    pub fn dependency_vrs(&self) -> Option<Vec<u32>> {
+        Some(match self.dependencies? {
+            Deps::On(list) => list.iter().flat_map(Variable::vrs).collect(),
+            Deps::Elementwise(input) => vec![input.vr + self.element],
+        })
+    }
+
     /// Can the importer set this variable at all (parameters and inputs)?
     pub fn is_settable(&self) -> bool {
         matches!(self.causality, Causality::Parameter | Causality::Input)
     }
+}
+
+/// The number of scalars in the entries of `parts` (for [`crate::variables!`]).
+#[doc(hidden)]
+pub const fn count(parts: &[&[Variable]]) -> usize {
+    let (mut n, mut i) = (0, 0);
+    while i < parts.len() {
+        let mut j = 0;
+        while j < parts[i].len() {
+            n += parts[i][j].len() as usize;
+            j += 1;
+        }
+        i += 1;
+    }
+    n
+}
+
+/// The `N` scalars of the entries of `parts`, in order, arrays expanded (for [`crate::variables!`]).
+#[doc(hidden)]
+pub const fn expand<const N: usize>(parts: &[&[Variable]]) -> [Variable; N] {
+    assert!(count(parts) == N, "expand: N is not the number of scalars");
+    let mut out = [Variable::real("", 0); N];
+    let (mut n, mut i) = (0, 0);
+    while i < parts.len() {
+        let mut j = 0;
+        while j < parts[i].len() {
+            let v = parts[i][j];
+            let mut k = 0;
+            while k < v.len() {
+                out[n] = v.at(k);
+                (n, k) = (n + 1, k + 1);
+            }
+            j += 1;
+        }
+        i += 1;
+    }
+    out
 }
 
 /// A unit with its SI base-unit exponents (FMI 2.0 `<Unit><BaseUnit .../></Unit>`).
@@ -460,7 +641,7 @@ pub fn validate(info: &ModelInfo, vars: &[Variable]) -> Result<(), String> {
             ));
         };
         let ok = vars.iter().any(|v| {
-            v.name == name
+            v.name() == name
                 && v.causality == C::Parameter
                 && v.start == Some(Value::Real(p.seconds()))
         });
@@ -480,13 +661,14 @@ pub fn validate(info: &ModelInfo, vars: &[Variable]) -> Result<(), String> {
             info.start_time, info.stop_time
         ));
     }
+    let names: Vec<String> = vars.iter().map(Variable::name).collect();
     for (i, v) in vars.iter().enumerate() {
-        let n = v.name;
+        let n = &names[i];
         let err = |m: &str| Err(format!("variable {n} (vr {}): {m}", v.vr));
         if !is_structured_name(n) {
             return err("not a legal structured name");
         }
-        if vars[..i].iter().any(|w| w.name == n) {
+        if names[..i].contains(n) {
             return err("duplicate name");
         }
         if v.vr >= MAX_VR {
@@ -552,13 +734,24 @@ pub fn validate(info: &ModelInfo, vars: &[Variable]) -> Result<(), String> {
                 ));
             }
         }
-        if let Some(deps) = v.dependencies {
+        if v.starts.is_some_and(|s| s.len() != v.len() as usize) {
+            return err("needs one start value per element");
+        }
+        if v.descriptions.is_some_and(|d| d.len() != v.len() as usize) {
+            return err("needs one description per element");
+        }
+        if let Some(deps) = v.dependency_vrs() {
             if v.causality != C::Output {
                 return err("only outputs declare dependencies");
             }
+            if let Some(Deps::Elementwise(input)) = v.dependencies
+                && input.len() != v.len()
+            {
+                return err("depends elementwise on an input of another length");
+            }
             for d in deps {
-                if !vars.iter().any(|w| w.name == *d && w.causality == C::Input) {
-                    return Err(format!("variable {n}: dependency {d:?} is not an input"));
+                if !vars.iter().any(|w| w.vr == d && w.causality == C::Input) {
+                    return Err(format!("variable {n}: dependency vr {d} is not an input"));
                 }
             }
         }
@@ -583,6 +776,7 @@ mod tests {
     #[test]
     fn rejects_bad_tables() {
         let info = ModelInfo::continuous("m", "");
+        const NOPE: Variable = Variable::real("nope", 7);
         let cases: &[(&[Variable], &str)] = &[
             (&[Variable::real("p", 0).parameter()], "needs a start"),
             (
@@ -604,7 +798,7 @@ mod tests {
                 "duplicate value reference",
             ),
             (
-                &[Variable::real("y", 0).output().depends_on(&["nope"])],
+                &[Variable::real("y", 0).output().depends_on(&[NOPE])],
                 "not an input",
             ),
             (&[Variable::real("y", 0).output().unit("furlong")], "unit"),

@@ -20,6 +20,9 @@ const COUNT: u32 = 9;
 const R12: u32 = 10;
 const TIME: u32 = 11;
 
+const TOY_U: Variable = Variable::real("u", U).input().start(0.0).unit("m/s");
+const TOY_MODE: Variable = Variable::integer("mode", MODE).input().start_int(0);
+
 /// x' = u (exact for u held), y = gain*u + x (feedthrough), valid = mode != 2.
 /// u = 13 panics inside step; mode = 3 makes step fail.
 #[derive(Clone, Debug)]
@@ -40,13 +43,13 @@ impl Model for Toy {
             .unit("1/s")
             .desc("gain"),
         Variable::real("x0", X0).parameter().start(0.0).unit("m"),
-        Variable::real("u", U).input().start(0.0).unit("m/s"),
-        Variable::real("y", Y).output().depends_on(&["u"]),
+        TOY_U,
+        Variable::real("y", Y).output().depends_on(&[TOY_U]),
         Variable::real("x", X).output().no_feedthrough().unit("m"),
-        Variable::integer("mode", MODE).input().start_int(0),
+        TOY_MODE,
         Variable::boolean("valid", VALID)
             .output()
-            .depends_on(&["mode"]),
+            .depends_on(&[TOY_MODE]),
         Variable::boolean("flag", FLAG)
             .parameter()
             .start_bool(false),
@@ -111,13 +114,12 @@ impl Model for Toy {
         (vr == VALID).then_some(self.valid)
     }
 
-    fn save_state(&self, w: &mut StateWriter) {
-        w.f64(self.x);
-        w.i32(self.count);
+    type State = (f64, i32);
+    fn state(&self) -> (f64, i32) {
+        (self.x, self.count)
     }
-    fn load_state(&mut self, r: &mut StateReader<'_>) -> Result<(), ModelError> {
-        self.x = r.f64()?;
-        self.count = r.i32()?;
+    fn restore(&mut self, (x, count): (f64, i32)) -> Result<(), ModelError> {
+        (self.x, self.count) = (x, count);
         Ok(())
     }
 }
@@ -139,6 +141,7 @@ const TICK_Z: u32 = 0;
 const TICK_U: u32 = 1;
 const TICK_Y: u32 = 2;
 const TICK_LAST_T: u32 = 3;
+const TICK_U_VAR: Variable = Variable::real("u", TICK_U).input().start(0.0);
 
 impl Model for Tick {
     const INFO: ModelInfo = ModelInfo::periodic("tick", "counts", 1, 120);
@@ -147,11 +150,11 @@ impl Model for Tick {
             .output()
             .variability(Variability::Discrete)
             .no_feedthrough(),
-        Variable::real("u", TICK_U).input().start(0.0),
+        TICK_U_VAR,
         Variable::real("y", TICK_Y)
             .output()
             .variability(Variability::Discrete)
-            .depends_on(&["u"]),
+            .depends_on(&[TICK_U_VAR]),
         Variable::real("last_t", TICK_LAST_T)
             .output()
             .variability(Variability::Discrete)
@@ -181,12 +184,11 @@ impl Model for Tick {
             _ => None,
         }
     }
-    fn save_state(&self, w: &mut StateWriter) {
-        w.f64s(&[self.z, self.last_t, self.y])
+    type State = [f64; 3];
+    fn state(&self) -> [f64; 3] {
+        [self.z, self.last_t, self.y]
     }
-    fn load_state(&mut self, r: &mut StateReader<'_>) -> Result<(), ModelError> {
-        let mut x = [0.0; 3];
-        r.f64s_into(&mut x)?;
+    fn restore(&mut self, x: [f64; 3]) -> Result<(), ModelError> {
         [self.z, self.last_t, self.y] = x;
         Ok(())
     }
@@ -1224,9 +1226,9 @@ fn generated_xml_says_what_the_table_says() {
         .unwrap();
     for v in Toy::VARIABLES {
         assert!(
-            html.contains(&format!("<code>{}</code>", xml::escape(v.name))),
+            html.contains(&format!("<code>{}</code>", xml::escape(&v.name()))),
             "{}",
-            v.name
+            v.name()
         );
     }
 }
@@ -1234,22 +1236,35 @@ fn generated_xml_says_what_the_table_says() {
 #[test]
 fn state_writer_reader_round_trip() {
     let mut w = StateWriter::new();
-    w.f64(-0.0);
-    w.f64(f64::from_bits(0x7ff8_0000_dead_beef));
-    w.u64(u64::MAX);
-    w.i32(-7);
-    w.bool(true);
-    w.f64s(&[1.0, 2.0, 3.0]);
+    let nan = f64::from_bits(0x7ff8_0000_dead_beef);
+    type Saved = (f64, f64, u64, i32, bool, [f64; 3], Option<f64>, Vec<bool>);
+    let saved: Saved = (
+        -0.0,
+        nan,
+        u64::MAX,
+        -7,
+        true,
+        [1.0, 2.0, 3.0],
+        None,
+        vec![true],
+    );
+    saved.save(&mut w);
     let b = w.into_bytes();
     let mut r = StateReader::new(&b);
-    assert_eq!(r.f64().unwrap().to_bits(), (-0.0f64).to_bits());
-    assert_eq!(r.f64().unwrap().to_bits(), 0x7ff8_0000_dead_beef);
-    assert_eq!(r.u64().unwrap(), u64::MAX);
-    assert_eq!(r.i32().unwrap(), -7);
-    assert!(r.bool().unwrap());
-    let mut three = [0.0; 3];
-    r.f64s_into(&mut three).unwrap();
+    let (z, n, m, i, t, three, none, bools) = Saved::load(&mut r).unwrap();
+    assert_eq!(z.to_bits(), (-0.0f64).to_bits());
+    assert_eq!(n.to_bits(), 0x7ff8_0000_dead_beef);
+    assert_eq!(m, u64::MAX);
+    assert_eq!(i, -7);
+    assert!(t);
     assert_eq!(three, [1.0, 2.0, 3.0]);
+    assert_eq!((none, bools), (None, vec![true]));
     assert_eq!(r.remaining(), 0);
     assert!(r.f64().is_err());
+    // Truncated input, a bad bool byte and a sequence longer than the bytes fail cleanly.
+    assert!(Saved::load(&mut StateReader::new(&b[..b.len() - 1])).is_err());
+    assert!(bool::load(&mut StateReader::new(&[2])).is_err());
+    let mut long = StateWriter::new();
+    long.u64(1 << 40);
+    assert!(Vec::<f64>::load(&mut StateReader::new(&long.into_bytes())).is_err());
 }

@@ -198,11 +198,12 @@ fn render(model_identifier: &str, info: &ModelInfo, vars: &[Variable]) -> Result
         let _ = write!(
             w,
             r#"    <ScalarVariable name="{}" valueReference="{}""#,
-            escape(v.name),
+            escape(&v.name()),
             v.vr
         );
-        if !v.description.is_empty() {
-            let _ = write!(w, r#" description="{}""#, escape(v.description));
+        let description = v.description();
+        if !description.is_empty() {
+            let _ = write!(w, r#" description="{}""#, escape(&description));
         }
         let _ = write!(
             w,
@@ -234,8 +235,8 @@ fn render(model_identifier: &str, info: &ModelInfo, vars: &[Variable]) -> Result
         let _ = writeln!(w, "    <Outputs>");
         for (i, v) in outputs {
             let deps = v
-                .dependencies
-                .map(|names| dependencies_attr(&input_indices(vars, names)))
+                .dependency_vrs()
+                .map(|vrs| dependencies_attr(&input_indices(vars, &vrs)))
                 .unwrap_or_default();
             let _ = writeln!(w, r#"      <Unknown index="{}"{deps}/>"#, i + 1);
         }
@@ -254,10 +255,10 @@ fn render(model_identifier: &str, info: &ModelInfo, vars: &[Variable]) -> Result
         let parameters = parameter_indices(vars);
         let _ = writeln!(w, "    <InitialUnknowns>");
         for (i, v) in initial_unknowns {
-            let deps = match (v.causality, v.dependencies) {
+            let deps = match (v.causality, v.dependency_vrs()) {
                 (Causality::Output, None) => String::new(),
-                (_, names) => {
-                    let mut idx = input_indices(vars, names.unwrap_or(&[]));
+                (_, vrs) => {
+                    let mut idx = input_indices(vars, &vrs.unwrap_or_default());
                     idx.extend(&parameters);
                     idx.sort_unstable();
                     dependencies_attr(&idx)
@@ -272,11 +273,11 @@ fn render(model_identifier: &str, info: &ModelInfo, vars: &[Variable]) -> Result
     Ok(x)
 }
 
-/// The 1-based indices of the variables named in `names`, sorted, without repeats.
-fn input_indices(vars: &[Variable], names: &[&str]) -> Vec<usize> {
-    let mut idx: Vec<usize> = names
+/// The 1-based indices of the variables with value references `vrs`, sorted, without repeats.
+fn input_indices(vars: &[Variable], vrs: &[u32]) -> Vec<usize> {
+    let mut idx: Vec<usize> = vrs
         .iter()
-        .filter_map(|n| vars.iter().position(|v| v.name == *n).map(|i| i + 1))
+        .filter_map(|vr| vars.iter().position(|v| v.vr == *vr).map(|i| i + 1))
         .collect();
     idx.sort_unstable();
     idx.dedup();
@@ -356,21 +357,21 @@ pub fn check_model_structure(xml: &str, vars: &[Variable]) -> Result<(), String>
         .filter(|(_, v)| v.causality == Causality::Output)
     {
         let index = i + 1;
-        let declared = v.dependencies.map(|names| input_indices(vars, names));
+        let declared = v.dependency_vrs().map(|vrs| input_indices(vars, &vrs));
         let find = |list: &[(usize, Option<Vec<usize>>)]| {
             let mut hits = list.iter().filter(|(j, _)| *j == index);
             match (hits.next(), hits.next()) {
                 (Some((_, d)), None) => Ok(d.clone()),
                 _ => Err(format!(
                     "output {} (index {index}) is not listed exactly once",
-                    v.name
+                    v.name()
                 )),
             }
         };
         if find(&outputs)? != declared {
             return Err(format!(
                 "<Outputs>: dependencies of {} differ from the table",
-                v.name
+                v.name()
             ));
         }
         if is_initial_unknown(v) {
@@ -382,7 +383,7 @@ pub fn check_model_structure(xml: &str, vars: &[Variable]) -> Result<(), String>
             if find(&initial)? != want {
                 return Err(format!(
                     "<InitialUnknowns>: dependencies of {} must be its inputs and every parameter",
-                    v.name
+                    v.name()
                 ));
             }
         }
@@ -443,16 +444,23 @@ pub fn documentation_html(
          <th>type</th><th>unit</th><th>start</th><th>depends on</th><th>description</th></tr>"
     );
     for v in vars {
-        let deps = match (v.causality, v.dependencies) {
+        let names = |vrs: Vec<u32>| -> Vec<String> {
+            vrs.iter()
+                .filter_map(|vr| vars.iter().find(|w| w.vr == *vr).map(Variable::name))
+                .collect()
+        };
+        let deps = match (v.causality, v.dependency_vrs()) {
             (Causality::Output, None) => "all inputs (not declared)".to_owned(),
-            (Causality::Output, Some([])) => "none (no direct feedthrough)".to_owned(),
-            (_, Some(d)) => d.join(", "),
+            (Causality::Output, Some(d)) if d.is_empty() => {
+                "none (no direct feedthrough)".to_owned()
+            }
+            (_, Some(d)) => names(d).join(", "),
             (_, None) => String::new(),
         };
         let _ = writeln!(
             h,
             "<tr><td><code>{}</code></td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td></tr>",
-            escape(v.name),
+            escape(&v.name()),
             v.vr,
             causality_text(v.causality),
             variability_text(v.variability),
@@ -460,7 +468,7 @@ pub fn documentation_html(
             escape(v.unit.unwrap_or("")),
             v.start.map(value_text).unwrap_or_default(),
             escape(&deps),
-            escape(v.description)
+            escape(&v.description())
         );
     }
     let _ = writeln!(h, "</table>\n</body>\n</html>");

@@ -11,33 +11,26 @@
 //! Initial state: R(t0) = exp(r0^), ω(t0) = omega0. Output: E = ½ωᵀIω + k_s tr(1 − R).
 //! Defaults: the paddle of physics.md §4.1, I = diag(1.125, 1.125, 2.25)·1e-4 kg.m2, no spring.
 
-use fmu_kit::{
-    Model, ModelError, ModelInfo, StateReader, StateWriter, Unit, Values, Variable, export_fmi2,
-};
+use fmu_kit::{Model, ModelError, ModelInfo, Unit, Values, Variable, export_fmi2, read};
 use models::rigid_body::{BodyState, Inertia, Integrator, RigidBody, StepConfig};
 use models::so3::exp;
 use nalgebra::{Matrix3, Vector3};
 
-const INERTIA: [u32; 3] = [0, 1, 2];
-const K_S: u32 = 3;
-const R0: [u32; 3] = [4, 5, 6];
-const OMEGA0: [u32; 3] = [7, 8, 9];
-const INTEGRATOR: u32 = 10;
-const REORTHONORMALIZE: u32 = 11;
-const MAX_STEP: u32 = 12;
-const TAU: [u32; 3] = [20, 21, 22];
-/// `R[i,j]` has vr `R_FIRST + 3(i−1) + (j−1)`.
-const R_FIRST: u32 = 30;
-const OMEGA: [u32; 3] = [40, 41, 42];
-const ENERGY: u32 = 43;
-
-const fn attitude(name: &'static str, vr: u32) -> Variable {
-    Variable::real(name, vr)
-        .output()
-        .no_feedthrough()
-        .unit("1")
-        .desc("Attitude R (body to world), row-major")
-}
+fmu_kit::table! { TABLE {
+    INERTIA = real("inertia", 0).vector(3).parameter().starts(&[1.125e-4, 1.125e-4, 2.25e-4]).unit("kg.m2")
+        .desc("Principal moment I{i} (> 0)");
+    K_S = real("k_s", 3).parameter().start(0.0).unit("N.m/rad").desc("Torsion spring towards R_n = 1 (>= 0)");
+    R0 = real("r0", 4).vector(3).parameter().start(0.0).unit("rad").desc("Initial attitude R(t0) = exp(r0^)");
+    OMEGA0 = real("omega0", 7).vector(3).parameter().start(0.0).unit("rad/s").desc("Initial body angular velocity");
+    INTEGRATOR = integer("integrator", 10).parameter().start_int(0).desc("0 = RKMK4, 1 = Lie-Euler");
+    REORTHONORMALIZE = boolean("reorthonormalize", 11).parameter().start_bool(true)
+        .desc("One Björck step after each internal step");
+    MAX_STEP = real("max_step", 12).parameter().start(1e-3).unit("s").desc("Largest internal step (> 0)");
+    TAU = real("tau", 20).vector(3).input().start(0.0).unit("N.m").desc("Applied torque, body frame");
+    R = real("R", 30).matrix(3, 3).output().no_feedthrough().unit("1").desc("Attitude R (body to world), row-major");
+    OMEGA = real("omega", 40).vector(3).output().no_feedthrough().unit("rad/s").desc("Body angular velocity");
+    ENERGY = real("energy", 43).output().no_feedthrough().unit("J").desc("Kinetic plus spring energy");
+}}
 
 /// The rigid body and its state.
 #[derive(Clone, Debug)]
@@ -56,32 +49,10 @@ impl Model for RigidBodyFmu {
     .step_hint(1e-3)
     .units(&[Unit::si("J", [1, 2, -2, 0, 0, 0, 0, 0])]);
 
-    #[rustfmt::skip]
-    const VARIABLES: &'static [Variable] = &[
-        Variable::real("inertia[1]", INERTIA[0]).parameter().start(1.125e-4).unit("kg.m2").desc("Principal moment I1 (> 0)"),
-        Variable::real("inertia[2]", INERTIA[1]).parameter().start(1.125e-4).unit("kg.m2").desc("Principal moment I2 (> 0)"),
-        Variable::real("inertia[3]", INERTIA[2]).parameter().start(2.25e-4).unit("kg.m2").desc("Principal moment I3 (> 0)"),
-        Variable::real("k_s", K_S).parameter().start(0.0).unit("N.m/rad").desc("Torsion spring towards R_n = 1 (>= 0)"),
-        Variable::real("r0[1]", R0[0]).parameter().start(0.0).unit("rad").desc("Initial attitude R(t0) = exp(r0^)"),
-        Variable::real("r0[2]", R0[1]).parameter().start(0.0).unit("rad").desc("Initial attitude R(t0) = exp(r0^)"),
-        Variable::real("r0[3]", R0[2]).parameter().start(0.0).unit("rad").desc("Initial attitude R(t0) = exp(r0^)"),
-        Variable::real("omega0[1]", OMEGA0[0]).parameter().start(0.0).unit("rad/s").desc("Initial body angular velocity"),
-        Variable::real("omega0[2]", OMEGA0[1]).parameter().start(0.0).unit("rad/s").desc("Initial body angular velocity"),
-        Variable::real("omega0[3]", OMEGA0[2]).parameter().start(0.0).unit("rad/s").desc("Initial body angular velocity"),
-        Variable::integer("integrator", INTEGRATOR).parameter().start_int(0).desc("0 = RKMK4, 1 = Lie-Euler"),
-        Variable::boolean("reorthonormalize", REORTHONORMALIZE).parameter().start_bool(true).desc("One Björck step after each internal step"),
-        Variable::real("max_step", MAX_STEP).parameter().start(1e-3).unit("s").desc("Largest internal step (> 0)"),
-        Variable::real("tau[1]", TAU[0]).input().start(0.0).unit("N.m").desc("Applied torque, body frame"),
-        Variable::real("tau[2]", TAU[1]).input().start(0.0).unit("N.m").desc("Applied torque, body frame"),
-        Variable::real("tau[3]", TAU[2]).input().start(0.0).unit("N.m").desc("Applied torque, body frame"),
-        attitude("R[1,1]", R_FIRST), attitude("R[1,2]", R_FIRST + 1), attitude("R[1,3]", R_FIRST + 2),
-        attitude("R[2,1]", R_FIRST + 3), attitude("R[2,2]", R_FIRST + 4), attitude("R[2,3]", R_FIRST + 5),
-        attitude("R[3,1]", R_FIRST + 6), attitude("R[3,2]", R_FIRST + 7), attitude("R[3,3]", R_FIRST + 8),
-        Variable::real("omega[1]", OMEGA[0]).output().no_feedthrough().unit("rad/s").desc("Body angular velocity"),
-        Variable::real("omega[2]", OMEGA[1]).output().no_feedthrough().unit("rad/s").desc("Body angular velocity"),
-        Variable::real("omega[3]", OMEGA[2]).output().no_feedthrough().unit("rad/s").desc("Body angular velocity"),
-        Variable::real("energy", ENERGY).output().no_feedthrough().unit("J").desc("Kinetic plus spring energy"),
-    ];
+    const VARIABLES: &'static [Variable] = fmu_kit::variables![TABLE];
+
+    /// (R, ω).
+    type State = (Matrix3<f64>, Vector3<f64>);
 
     fn new(p: &Values) -> Result<Self, ModelError> {
         let [i1, i2, i3] = p.reals(INERTIA);
@@ -129,25 +100,20 @@ impl Model for RigidBodyFmu {
     }
 
     fn get_real(&self, vr: u32) -> Option<f64> {
-        match vr {
-            R_FIRST..=38 => {
-                let k = (vr - R_FIRST) as usize;
-                Some(self.state.attitude[(k / 3, k % 3)])
-            }
-            40..=42 => Some(self.state.angular_velocity[(vr - OMEGA[0]) as usize]),
-            ENERGY => Some(self.body.energy(&self.state)),
-            _ => None,
-        }
+        let x = &self.state;
+        read!(vr; R => x.attitude, OMEGA => x.angular_velocity, ENERGY => self.body.energy(x))
     }
 
-    fn save_state(&self, w: &mut StateWriter) {
-        w.f64s(self.state.attitude.as_slice());
-        w.f64s(self.state.angular_velocity.as_slice());
+    fn state(&self) -> Self::State {
+        (self.state.attitude, self.state.angular_velocity)
     }
 
-    fn load_state(&mut self, r: &mut StateReader<'_>) -> Result<(), ModelError> {
-        r.f64s_into(self.state.attitude.as_mut_slice())?;
-        r.f64s_into(self.state.angular_velocity.as_mut_slice())
+    fn restore(&mut self, (attitude, angular_velocity): Self::State) -> Result<(), ModelError> {
+        self.state = BodyState {
+            attitude,
+            angular_velocity,
+        };
+        Ok(())
     }
 }
 

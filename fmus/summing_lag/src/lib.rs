@@ -9,28 +9,20 @@
 //! y' = (S - y) / T_c with S = u[1] + ... + u[10], discretised exactly for S held over
 //! [t, t + h]: y(t + h) = S + (y(t) - S) exp(-h / T_c).
 
-use fmu_kit::{
-    Model, ModelError, ModelInfo, StateReader, StateWriter, Values, Variable, export_fmi2,
-};
+use fmu_kit::{Model, ModelError, ModelInfo, Values, Variable, export_fmi2, read};
 
-const T_C: u32 = 0;
-const Y0: u32 = 1;
-const Y: u32 = 2;
-/// u[1] .. u[10] have value references 3 .. 12.
-const U: [u32; 10] = [3, 4, 5, 6, 7, 8, 9, 10, 11, 12];
+fmu_kit::table! { TABLE {
+    T_C = real("T_c", 0).parameter().start(1.0).unit("s").desc("Time constant (> 0)");
+    Y0 = real("y0", 1).parameter().start(0.0).desc("Initial output");
+    Y = real("y", 2).output().no_feedthrough().desc("Output (the state)");
+    U = real("u", 3).vector(10).input().start(0.0).desc("Input, held over each step");
+}}
 
 /// The summing lag.
 #[derive(Clone, Debug)]
 pub struct SummingLag {
     t_c: f64,
     y: f64,
-}
-
-const fn input(name: &'static str, vr: u32) -> Variable {
-    Variable::real(name, vr)
-        .input()
-        .start(0.0)
-        .desc("Input, held over each step")
 }
 
 impl Model for SummingLag {
@@ -41,31 +33,9 @@ impl Model for SummingLag {
     )
     .step_hint(1e-3);
 
-    const VARIABLES: &'static [Variable] = &[
-        Variable::real("T_c", T_C)
-            .parameter()
-            .start(1.0)
-            .unit("s")
-            .desc("Time constant (> 0)"),
-        Variable::real("y0", Y0)
-            .parameter()
-            .start(0.0)
-            .desc("Initial output"),
-        Variable::real("y", Y)
-            .output()
-            .no_feedthrough()
-            .desc("Output (the state)"),
-        input("u[1]", U[0]),
-        input("u[2]", U[1]),
-        input("u[3]", U[2]),
-        input("u[4]", U[3]),
-        input("u[5]", U[4]),
-        input("u[6]", U[5]),
-        input("u[7]", U[6]),
-        input("u[8]", U[7]),
-        input("u[9]", U[8]),
-        input("u[10]", U[9]),
-    ];
+    const VARIABLES: &'static [Variable] = fmu_kit::variables![TABLE];
+
+    type State = f64;
 
     fn new(p: &Values) -> Result<Self, ModelError> {
         let t_c = p.real(T_C);
@@ -78,21 +48,21 @@ impl Model for SummingLag {
     }
 
     fn step(&mut self, p: &Values, _t: f64, h: f64) -> Result<(), ModelError> {
-        let s: f64 = p.reals(U).iter().sum();
+        let s: f64 = p.reals::<10>(U).iter().sum();
         self.y = s + (self.y - s) * (-h / self.t_c).exp();
         Ok(())
     }
 
     fn get_real(&self, vr: u32) -> Option<f64> {
-        (vr == Y).then_some(self.y)
+        read!(vr; Y => self.y)
     }
 
-    fn save_state(&self, w: &mut StateWriter) {
-        w.f64(self.y);
+    fn state(&self) -> f64 {
+        self.y
     }
 
-    fn load_state(&mut self, r: &mut StateReader<'_>) -> Result<(), ModelError> {
-        self.y = r.f64()?;
+    fn restore(&mut self, y: f64) -> Result<(), ModelError> {
+        self.y = y;
         Ok(())
     }
 }

@@ -17,7 +17,7 @@ pub(crate) const NAMES: &[(&str, &str)] = &[
 /// f, c_x, c_y, width, height, ball_radius, offset[1..3] at `base..base + 9`, with the
 /// defaults of [`CameraParams::default`].
 #[rustfmt::skip]
-pub const fn variables(base: u32) -> [Variable; 9] {
+pub const fn variables(base: u32) -> [Variable; 7] {
     [
         param("f", base, 800.0, "px").desc("Focal length (> 0)"),
         param("c_x", base + 1, 320.0, "px").desc("Principal point, column"),
@@ -25,19 +25,17 @@ pub const fn variables(base: u32) -> [Variable; 9] {
         param("width", base + 3, 640.0, "px").desc("Image width (> 0)"),
         param("height", base + 4, 480.0, "px").desc("Image height (> 0)"),
         param("ball_radius", base + 5, 0.020, "m").desc("Ball radius rho_b (> 0)"),
-        param("offset[1]", base + 6, 0.0, "m").desc("Lens centre from P, ^E p_C x"),
-        param("offset[2]", base + 7, 0.0, "m").desc("Lens centre from P, ^E p_C y"),
-        param("offset[3]", base + 8, -0.05, "m").desc("Lens centre from P, ^E p_C z"),
+        param("offset", base + 6, 0.0, "m").vector(3).starts(&[0.0, 0.0, -0.05])
+            .desc("Lens centre from P, ^E p_C {x}"),
     ]
 }
 
 /// The camera of the block at `base` ([`variables`]); latency, noise and ^W R_C are the
 /// defaults (set them with `CameraParams { latency, ..params(v, base) }`).
 pub fn params(v: &Values, base: u32) -> CameraParams {
-    let [focal, cx, cy, width, height, ball_radius] =
-        v.reals([base, base + 1, base + 2, base + 3, base + 4, base + 5]);
+    let [focal, cx, cy, width, height, ball_radius] = v.reals(std::array::from_fn(|k| base + k as u32));
     CameraParams {
-        p_ec: Vector3::from(v.reals([base + 6, base + 7, base + 8])),
+        p_ec: Vector3::from(v.reals(variables(base)[6])),
         focal,
         cx,
         cy,

@@ -4,14 +4,12 @@
 //! errors, the period parameter and the exact tick clock. A plain library: no `export_fmi2!`,
 //! no FMI types; every block takes its first value reference, so each FMU keeps its own.
 //!
-//! A table is written as parts joined by [`variables!`]:
+//! A table is written as parts joined by [`fmu_kit::variables!`]:
 //!
 //! ```
 //! use fmu_kit::Variable;
-//! const TABLE: &[Variable] = fmu_support::variables![
-//!     &fmu_support::robot::variables(0),
-//!     &[Variable::real("K_p", 11).parameter().start(600.0).unit("N.m/rad")],
-//! ];
+//! const K_P: Variable = Variable::real("K_p", 11).parameter().start(600.0).unit("N.m/rad");
+//! const TABLE: &[Variable] = fmu_kit::variables![&fmu_support::robot::variables(0), &[K_P]];
 //! assert_eq!((TABLE.len(), TABLE[0].name, TABLE[11].vr), (12, "H", 11));
 //! ```
 
@@ -22,48 +20,7 @@ pub mod robot;
 
 pub use fmu_kit::{TickClock, exact_fraction};
 
-use fmu_kit::{ModelError, Values};
-
-/// The parts (each a `&[Variable]`, e.g. `&robot::variables(0)` or `&[ … ]`), in order, as one
-/// `&'static [Variable]` for `Model::VARIABLES`.
-#[macro_export]
-macro_rules! variables {
-    ($($part:expr),* $(,)?) => {{
-        const PARTS: &[&[$crate::Variable]] = &[$($part),*];
-        &$crate::join::<{ $crate::total(PARTS) }>(PARTS)
-    }};
-}
-
-#[doc(hidden)]
-pub use fmu_kit::Variable;
-
-/// The number of variables in `parts` (for [`variables!`]).
-#[doc(hidden)]
-pub const fn total(parts: &[&[Variable]]) -> usize {
-    let (mut n, mut i) = (0, 0);
-    while i < parts.len() {
-        n += parts[i].len();
-        i += 1;
-    }
-    n
-}
-
-/// The `N` variables of `parts`, in order (for [`variables!`]).
-#[doc(hidden)]
-pub const fn join<const N: usize>(parts: &[&[Variable]]) -> [Variable; N] {
-    assert!(total(parts) == N, "join: N is not the number of variables");
-    let mut out = [Variable::real("", 0); N];
-    let (mut k, mut i) = (0, 0);
-    while i < parts.len() {
-        let mut j = 0;
-        while j < parts[i].len() {
-            out[k] = parts[i][j];
-            (k, j) = (k + 1, j + 1);
-        }
-        i += 1;
-    }
-    out
-}
+use fmu_kit::{ModelError, Values, Variable, Vr};
 
 /// A Real parameter with a start value and unit.
 const fn param(name: &'static str, vr: u32, start: f64, unit: &'static str) -> Variable {
@@ -87,14 +44,9 @@ pub fn variable_name(field: &str) -> &str {
         .map_or(field, |n| n.1)
 }
 
-/// Component i of `x` if `vr` is `vrs[i]` (for `get_real` of a vector output).
-pub fn pick(vr: u32, vrs: [u32; 3], x: &nalgebra::Vector3<f64>) -> Option<f64> {
-    vrs.iter().position(|&r| r == vr).map(|i| x[i])
-}
-
-/// The Real parameter `period` at `vr` (s), which must be finite and > 0.
-pub fn period(v: &Values, vr: u32) -> Result<f64, ModelError> {
-    let period = v.real(vr);
+/// The Real parameter `period` (s), which must be finite and > 0.
+pub fn period(v: &Values, var: impl Vr) -> Result<f64, ModelError> {
+    let period = v.real(var);
     if period.is_finite() && period > 0.0 {
         Ok(period)
     } else {

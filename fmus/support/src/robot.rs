@@ -47,15 +47,19 @@ pub const fn singularity_variables(base: u32) -> [Variable; 3] {
 
 /// The robot of the block at `base` ([`variables`]); every other field is the default.
 pub fn params(v: &Values, base: u32) -> DeltaParams {
-    let [base_radius, platform_radius, arm_length, forearm_length] =
-        v.reals([base, base + 1, base + 2, base + 3]);
     let [
+        base_radius,
+        platform_radius,
+        arm_length,
+        forearm_length,
         platform_mass,
         half_arm_mass,
         half_forearm_mass,
         motor_inertia,
-    ] = v.reals([base + 4, base + 5, base + 6, base + 7]);
-    let [viscous_friction, gravity, forearm_split] = v.reals([base + 8, base + 9, base + 10]);
+        viscous_friction,
+        gravity,
+        forearm_split,
+    ] = v.reals(std::array::from_fn(|k| base + k as u32));
     DeltaParams {
         base_radius,
         platform_radius,
