@@ -71,7 +71,6 @@ fn reference_rates(a: &Vector3<f64>, w: f64, t: f64) -> (Vector3<f64>, Vector3<f
 /// The controller, its observer and its reference.
 #[derive(Clone, Debug)]
 pub struct AttitudeController {
-    period: f64,
     mode: i32,
     controller: GeometricController,
     observer: Option<Observer>,
@@ -196,7 +195,6 @@ impl Model for AttitudeController {
             .transpose()
             .map_err(|e| e.to_string())?;
         Ok(AttitudeController {
-            period,
             mode,
             controller: GeometricController::new(model, gains, ff),
             observer,
@@ -274,10 +272,6 @@ impl Model for AttitudeController {
             E_TRACK_R => out.attitude_error.norm(),
             E_TRACK_OMEGA => out.velocity_error.norm(),
         )
-    }
-
-    fn period(&self) -> Option<f64> {
-        Some(self.period)
     }
 
     fn state(&self) -> Self::State {

@@ -45,7 +45,6 @@ fmu_kit::table! { TABLE {
 /// The sensor: noise settings and the noise of the current sample.
 #[derive(Clone, Debug)]
 pub struct AttitudeSensor {
-    period: f64,
     sigma: Option<(f64, f64, u64)>,
     sample: u64,
     noise_r: Vector3<f64>,
@@ -95,7 +94,6 @@ impl Model for AttitudeSensor {
         let seed = i64::from(p.integer(SEED)) as u64;
         let sigma = p.boolean(NOISE).then_some((sigma_r, sigma_omega, seed));
         let mut s = AttitudeSensor {
-            period,
             sigma,
             sample: 0,
             noise_r: Vector3::zeros(),
@@ -127,10 +125,6 @@ impl Model for AttitudeSensor {
 
     fn get_real(&self, vr: u32) -> Option<f64> {
         read!(vr; R_M => self.r_m, OMEGA_M => self.omega_m)
-    }
-
-    fn period(&self) -> Option<f64> {
-        Some(self.period)
     }
 
     fn state(&self) -> u64 {

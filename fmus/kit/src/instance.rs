@@ -23,6 +23,19 @@ pub const TIME_TOLERANCE: f64 = 1e-9;
 /// remainder step of 1e-15 s) reaches the tick instead of leaving a remainder tick.
 pub const TICK_TOLERANCE: f64 = 1e-6;
 
+/// The communication period: the value of the period parameter the table names
+/// (`ModelInfo::period_parameter`), else the table's; `None` for a continuous model.
+/// (`Model::new` has checked the parameter.)
+fn period<M: Model>(values: &Values) -> Option<f64> {
+    let param = M::INFO.period_parameter.and_then(|name| {
+        M::VARIABLES.iter().find(|v| v.name() == name)
+    });
+    match param {
+        Some(v) => Some(values.real(v.vr)),
+        None => M::INFO.period(),
+    }
+}
+
 const STATE_MAGIC: &[u8; 8] = b"DCFMUKIT";
 const STATE_FORMAT: u64 = 3;
 
@@ -368,7 +381,7 @@ impl<M: Model> Instance<M> {
         let mut m = M::new(&self.values).map_err(|e| format!("{func}: {e}"))?;
         m.initialize(&self.values, self.start_time)
             .map_err(|e| format!("{func}: {e}"))?;
-        self.ticks = m.period().map(|p| {
+        self.ticks = period::<M>(&self.values).map(|p| {
             let mut clock = TickClock::new(p);
             clock.t_start = self.start_time;
             Ticks { clock, next: 0 }
@@ -872,7 +885,7 @@ impl<M: Model> Instance<M> {
             return Err("serialized state holds outputs but no model".to_owned());
         }
         let next = r.u64().map_err(e)?;
-        let ticks = model.as_ref().and_then(|m| m.period()).map(|p| {
+        let ticks = model.as_ref().and(period::<M>(&values)).map(|p| {
             let mut clock = TickClock::new(p);
             clock.t_start = start_time;
             Ticks { clock, next }

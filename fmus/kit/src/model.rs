@@ -251,12 +251,6 @@ pub trait Model: Clone + Send + Sized + 'static {
         None
     }
 
-    /// The communication period of this instance. Defaults to the table's; a model whose
-    /// period is a parameter overrides it. fmi2DoStep rejects any other step size.
-    fn period(&self) -> Option<f64> {
-        Self::INFO.period()
-    }
-
     /// Every piece of state that `initialize`, `step`, `outputs` or `tune` change, as a value
     /// the kit serialises ([`Persist`]: numbers, arrays, tuples, `Option`, `Vec`, nalgebra
     /// matrices). Parameters and inputs are saved by the kit. `()` for a stateless model.

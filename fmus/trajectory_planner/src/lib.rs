@@ -19,43 +19,42 @@
 //! T = p/q, rounded once as the master's rational clock is; n·T when T has no such fraction).
 //! Errors: v_max, a_lim or j_lim ≤ 0, period ≤ 0.
 
-use fmu_kit::{
-    Model, ModelError, ModelInfo, StateReader, StateWriter, Values, Variability, Variable,
-    export_fmi2,
-};
-use fmu_support::{TickClock, pick};
+use fmu_kit::{Model, ModelError, ModelInfo, Values, Variable, export_fmi2, read};
+use fmu_support::TickClock;
 use models::planner::{Limits, Planned, RefState, SaturationMode, Segment, T_VISUAL, plan_segment};
 use nalgebra::Vector3;
-
-const V_MAX: u32 = 0;
-const A_LIM: u32 = 1;
-const J_LIM: u32 = 2;
-const ISOTROPIC: u32 = 3;
-const P_F: [u32; 3] = [4, 5, 6];
-const P_MEAS: [u32; 3] = [7, 8, 9];
-const T0: u32 = 10;
-const DURATION: u32 = 11;
-const P_I: [u32; 3] = [12, 13, 14];
-const V_I: [u32; 3] = [15, 16, 17];
-const A_M: [u32; 3] = [18, 19, 20];
-const SATURATED: u32 = 21;
-const P_REF: [u32; 3] = [22, 23, 24];
-const V_REF: [u32; 3] = [25, 26, 27];
-const PERIOD: u32 = 28;
 
 /// The default period T = NUM/DEN s (= `T_VISUAL`).
 const NUM: u64 = 1;
 const DEN: u64 = 120;
 
-const SEG: &[&str] = &[
-    "p_f[1]",
-    "p_f[2]",
-    "p_f[3]",
-    "P_meas[1]",
-    "P_meas[2]",
-    "P_meas[3]",
-];
-const INIT: &[&str] = &["P_meas[1]", "P_meas[2]", "P_meas[3]"];
+fmu_kit::table! { TABLE {
+    V_MAX = real("v_max", 0).parameter().start(4.0).unit("m/s").desc("Velocity limit per axis MVS (> 0)");
+    A_LIM = real("a_lim", 1).parameter().start(20.0).unit("m/s2")
+        .desc("Acceleration limit per axis MAS (> 0)");
+    J_LIM = real("j_lim", 2).parameter().start(8000.0).unit("m/s3").desc("Jerk limit per axis MJS (> 0)");
+    ISOTROPIC = boolean("isotropic", 3).parameter().start_bool(false)
+        .desc("Scale the three a_m by one factor (keeps the direction) instead of Fig. 8 per axis");
+    PERIOD = real("period", 28).parameter().start(T_VISUAL).unit("s")
+        .desc("Planner period T (> 0), the segment duration; it samples on this clock whatever the communication step");
+    P_F = real("p_f", 4).vector(3).input().starts(&[0.0, 0.0, -0.75]).unit("m")
+        .descs(&["Target x from the visual controller", "Target y", "Target z"]);
+    P_MEAS = real("P_meas", 7).vector(3).input().starts(&[0.0, 0.0, -0.75]).unit("m")
+        .descs(&["Measured platform x (initial reference only)", "Measured platform y", "Measured platform z"]);
+    T0 = real("t0", 10).sampled().depends_on(&[P_F, P_MEAS]).unit("s").desc("Start time of the segment started now");
+    DURATION = real("duration", 11).sampled().depends_on(&[P_F, P_MEAS]).unit("s").desc("Segment duration T");
+    P_I = real("p_i", 12).vector(3).sampled().depends_on(&[P_F, P_MEAS]).unit("m").desc("Segment initial position {x}");
+    V_I = real("v_i", 15).vector(3).sampled().depends_on(&[P_F, P_MEAS]).unit("m/s")
+        .desc("Segment initial velocity {x}");
+    A_M = real("a_m", 18).vector(3).sampled().depends_on(&[P_F, P_MEAS]).unit("m/s2")
+        .desc("Segment peak acceleration {x}");
+    SATURATED = boolean("saturated", 21).output().depends_on(&[P_F, P_MEAS])
+        .desc("Some axis was clamped: p_f is not reached this period");
+    P_REF = real("p_ref", 22).vector(3).sampled().depends_on(&[P_MEAS]).unit("m")
+        .descs(&["Reference position x now (previous segment)", "Reference position y now", "Reference position z now"]);
+    V_REF = real("v_ref", 25).vector(3).sampled().depends_on(&[P_MEAS]).unit("m/s")
+        .descs(&["Reference velocity x now (previous segment)", "Reference velocity y now", "Reference velocity z now"]);
+}}
 
 /// The planner: limits, the segment in force, and what the current communication point shows.
 #[derive(Clone, Debug)]
@@ -74,9 +73,9 @@ impl TrajectoryPlanner {
     /// The reference at t from the segment in force, and the segment planned at t (§5).
     fn plan(&self, v: &Values, t: f64) -> Result<(RefState, Planned), ModelError> {
         let period = self.clock.period();
-        let rest = || Segment::rest(t, period, Vector3::from(v.reals(P_MEAS)));
+        let rest = || Segment::rest(t, period, v.vector(P_MEAS));
         let r = self.segment.unwrap_or_else(rest).eval(t);
-        let p_f = Vector3::from(v.reals(P_F));
+        let p_f = v.vector(P_F);
         let planned = plan_segment(t, period, r.p, r.v, p_f, &self.limits, self.mode)
             .map_err(|e| ModelError::new(e.to_string()))?;
         Ok((r, planned))
@@ -93,38 +92,14 @@ impl Model for TrajectoryPlanner {
     .stop_time(1.0)
     .period_parameter("period");
 
-    #[rustfmt::skip]
-    const VARIABLES: &'static [Variable] = &[
-        Variable::real("v_max", V_MAX).parameter().start(4.0).unit("m/s").desc("Velocity limit per axis MVS (> 0)"),
-        Variable::real("a_lim", A_LIM).parameter().start(20.0).unit("m/s2").desc("Acceleration limit per axis MAS (> 0)"),
-        Variable::real("j_lim", J_LIM).parameter().start(8000.0).unit("m/s3").desc("Jerk limit per axis MJS (> 0)"),
-        Variable::boolean("isotropic", ISOTROPIC).parameter().start_bool(false).desc("Scale the three a_m by one factor (keeps the direction) instead of Fig. 8 per axis"),
-        Variable::real("period", PERIOD).parameter().start(T_VISUAL).unit("s").desc("Planner period T (> 0), the segment duration; it samples on this clock whatever the communication step"),
-        Variable::real("p_f[1]", P_F[0]).input().start(0.0).unit("m").desc("Target x from the visual controller"),
-        Variable::real("p_f[2]", P_F[1]).input().start(0.0).unit("m").desc("Target y"),
-        Variable::real("p_f[3]", P_F[2]).input().start(-0.75).unit("m").desc("Target z"),
-        Variable::real("P_meas[1]", P_MEAS[0]).input().start(0.0).unit("m").desc("Measured platform x (initial reference only)"),
-        Variable::real("P_meas[2]", P_MEAS[1]).input().start(0.0).unit("m").desc("Measured platform y"),
-        Variable::real("P_meas[3]", P_MEAS[2]).input().start(-0.75).unit("m").desc("Measured platform z"),
-        Variable::real("t0", T0).output().depends_on(SEG).variability(Variability::Discrete).unit("s").desc("Start time of the segment started now"),
-        Variable::real("duration", DURATION).output().depends_on(SEG).variability(Variability::Discrete).unit("s").desc("Segment duration T"),
-        Variable::real("p_i[1]", P_I[0]).output().depends_on(SEG).variability(Variability::Discrete).unit("m").desc("Segment initial position x"),
-        Variable::real("p_i[2]", P_I[1]).output().depends_on(SEG).variability(Variability::Discrete).unit("m").desc("Segment initial position y"),
-        Variable::real("p_i[3]", P_I[2]).output().depends_on(SEG).variability(Variability::Discrete).unit("m").desc("Segment initial position z"),
-        Variable::real("v_i[1]", V_I[0]).output().depends_on(SEG).variability(Variability::Discrete).unit("m/s").desc("Segment initial velocity x"),
-        Variable::real("v_i[2]", V_I[1]).output().depends_on(SEG).variability(Variability::Discrete).unit("m/s").desc("Segment initial velocity y"),
-        Variable::real("v_i[3]", V_I[2]).output().depends_on(SEG).variability(Variability::Discrete).unit("m/s").desc("Segment initial velocity z"),
-        Variable::real("a_m[1]", A_M[0]).output().depends_on(SEG).variability(Variability::Discrete).unit("m/s2").desc("Segment peak acceleration x"),
-        Variable::real("a_m[2]", A_M[1]).output().depends_on(SEG).variability(Variability::Discrete).unit("m/s2").desc("Segment peak acceleration y"),
-        Variable::real("a_m[3]", A_M[2]).output().depends_on(SEG).variability(Variability::Discrete).unit("m/s2").desc("Segment peak acceleration z"),
-        Variable::boolean("saturated", SATURATED).output().depends_on(SEG).desc("Some axis was clamped: p_f is not reached this period"),
-        Variable::real("p_ref[1]", P_REF[0]).output().depends_on(INIT).variability(Variability::Discrete).unit("m").desc("Reference position x now (previous segment)"),
-        Variable::real("p_ref[2]", P_REF[1]).output().depends_on(INIT).variability(Variability::Discrete).unit("m").desc("Reference position y now"),
-        Variable::real("p_ref[3]", P_REF[2]).output().depends_on(INIT).variability(Variability::Discrete).unit("m").desc("Reference position z now"),
-        Variable::real("v_ref[1]", V_REF[0]).output().depends_on(INIT).variability(Variability::Discrete).unit("m/s").desc("Reference velocity x now (previous segment)"),
-        Variable::real("v_ref[2]", V_REF[1]).output().depends_on(INIT).variability(Variability::Discrete).unit("m/s").desc("Reference velocity y now"),
-        Variable::real("v_ref[3]", V_REF[2]).output().depends_on(INIT).variability(Variability::Discrete).unit("m/s").desc("Reference velocity z now"),
-    ];
+    const VARIABLES: &'static [Variable] = fmu_kit::variables![TABLE];
+
+    /// The start time, the steps so far and the segment in force (t0, T, p_i, v_i, a_m).
+    type State = (
+        f64,
+        u64,
+        Option<(f64, f64, Vector3<f64>, Vector3<f64>, Vector3<f64>)>,
+    );
 
     fn new(v: &Values) -> Result<Self, ModelError> {
         let limits = Limits {
@@ -171,57 +146,38 @@ impl Model for TrajectoryPlanner {
     fn get_real(&self, vr: u32) -> Option<f64> {
         let (r, planned) = self.out.as_ref()?;
         let s = &planned.segment;
-        match vr {
-            T0 => Some(s.t0),
-            DURATION => Some(s.duration),
-            _ => pick(vr, P_I, &s.p_i)
-                .or_else(|| pick(vr, V_I, &s.v_i))
-                .or_else(|| pick(vr, A_M, &s.a_m))
-                .or_else(|| pick(vr, P_REF, &r.p))
-                .or_else(|| pick(vr, V_REF, &r.v)),
-        }
+        read!(vr;
+            T0 => s.t0,
+            DURATION => s.duration,
+            P_I => s.p_i,
+            V_I => s.v_i,
+            A_M => s.a_m,
+            P_REF => r.p,
+            V_REF => r.v,
+        )
     }
 
     fn get_boolean(&self, vr: u32) -> Option<bool> {
         let (_, planned) = self.out.as_ref()?;
-        (vr == SATURATED).then_some(planned.any_saturated())
+        read!(vr; SATURATED => planned.any_saturated())
     }
 
-    fn period(&self) -> Option<f64> {
-        Some(self.clock.period())
+    fn state(&self) -> Self::State {
+        let segment = self
+            .segment
+            .map(|s| (s.t0, s.duration, s.p_i, s.v_i, s.a_m));
+        (self.clock.t_start, self.steps, segment)
     }
 
-    fn save_state(&self, w: &mut StateWriter) {
-        w.f64(self.clock.t_start);
-        w.u64(self.steps);
-        w.bool(self.segment.is_some());
-        if let Some(s) = &self.segment {
-            w.f64s(&[s.t0, s.duration]);
-            [s.p_i, s.v_i, s.a_m]
-                .iter()
-                .for_each(|x| w.f64s(x.as_slice()));
-        }
-    }
-
-    fn load_state(&mut self, r: &mut StateReader<'_>) -> Result<(), ModelError> {
-        (self.clock.t_start, self.steps) = (r.f64()?, r.u64()?);
-        self.segment = None;
-        if r.bool()? {
-            let mut times = [0.0; 2];
-            r.f64s_into(&mut times)?;
-            let mut x = [Vector3::zeros(); 3];
-            for xi in &mut x {
-                r.f64s_into(xi.as_mut_slice())?;
-            }
-            let [p_i, v_i, a_m] = x;
-            self.segment = Some(Segment {
-                t0: times[0],
-                duration: times[1],
-                p_i,
-                v_i,
-                a_m,
-            });
-        }
+    fn restore(&mut self, (t_start, steps, segment): Self::State) -> Result<(), ModelError> {
+        (self.clock.t_start, self.steps) = (t_start, steps);
+        self.segment = segment.map(|(t0, duration, p_i, v_i, a_m)| Segment {
+            t0,
+            duration,
+            p_i,
+            v_i,
+            a_m,
+        });
         Ok(())
     }
 }

@@ -30,78 +30,73 @@
 //! `models::visual_control::VcState` (target p*, estimator, the at most 16 poses of the pose
 //! buffer, physics.md §6.2–§6.4) and the last outputs; at most 835 bytes for any run length.
 
-use fmu_kit::{
-    Model, ModelError, ModelInfo, StateReader, StateWriter, Values, Variability, Variable,
-    export_fmi2,
-};
-use fmu_support::{TickClock, camera, invalid as bad, pick, robot, variable_name};
+use fmu_kit::{Model, ModelError, ModelInfo, Values, Variable, export_fmi2, read};
+use fmu_support::{TickClock, camera, invalid as bad, robot, variable_name};
 use models::camera::{CameraError, CameraParams, Frame, Measurement};
 use models::delta::{Delta, DeltaParams};
 use models::visual_control::{
-    Law, POSE_BUFFER_LEN, PlannerInterface, VcConfig, VcError, VcInput, VcOutput, VcState,
-    VcStatus, VelocityEstimator, VisualController, Workspace,
+    Law, PlannerInterface, VcConfig, VcError, VcInput, VcOutput, VcState, VcStatus,
+    VelocityEstimator, VisualController, Workspace,
 };
 use nalgebra::Vector3;
 
-// Value references 0..=10 are the robot parameters H … r_b (`fmu_support::robot`).
-const EPS_S: u32 = 11; // eps_s, eps_N, kappa_max
-const P_STAR: [u32; 3] = [14, 15, 16];
-const LAW: u32 = 17;
-const V_STAR: [u32; 3] = [18, 19, 20];
-const N_MIN: u32 = 21;
-const N_MAX: u32 = 22;
-const V_MAX: u32 = 23;
-const QDOT_MAX: u32 = 24;
-const LATENCY: u32 = 25;
-const ESTIMATOR: u32 = 26;
-const ALPHA: u32 = 27;
-const BETA: u32 = 28;
-const INTERFACE: u32 = 29;
-const CAMERA: u32 = 30; // 30..=38: f … offset[3] (`fmu_support::camera`)
-const WORKSPACE: u32 = 39;
-const WS: [u32; 3] = [40, 41, 42];
-const U: u32 = 43;
-const V: u32 = 44;
-const D: u32 = 45;
-const VALID: u32 = 46;
-const T_CAPTURE: u32 = 47;
-const THETA: [u32; 3] = [48, 49, 50];
-const P_REF: [u32; 3] = [51, 52, 53];
-const V_REF: [u32; 3] = [54, 55, 56];
-const P_F: [u32; 3] = [57, 58, 59];
-const U_CMD: [u32; 3] = [60, 61, 62];
-const N: u32 = 63;
-const STATUS: u32 = 64;
-const E_HAT: [u32; 3] = [65, 66, 67];
-const HOLD: u32 = 68;
-const PERIOD: u32 = 69;
+// Value references 0..=10 are the robot parameters H … r_b (`fmu_support::robot`), 11..=13
+// eps_s, eps_N, kappa_max, 30..=38 the camera's f … offset[3] (`fmu_support::camera`).
+const EPS_S: u32 = 11;
+const CAMERA: u32 = 30;
+const MEAS: &[Variable] = &[U, V, D, VALID, T_CAPTURE, THETA];
+const ALL: &[Variable] = &[U, V, D, VALID, T_CAPTURE, THETA, P_REF, V_REF];
+fmu_kit::table! { SETTINGS {
+    P_STAR = real("p_star", 14).vector(3).parameter().starts(&[0.0, 0.0, 0.35]).unit("m")
+        .descs(&["Target ^C p* of the ball, camera frame x (initial, law 1)", "Target ^C p*, camera frame y", "Target ^C p*, camera frame z (depth)"]);
+    LAW = integer("law", 17).parameter().start_int(0).desc("0 static (§6.3), 1 dynamic (§6.4)");
+    V_STAR = real("v_star", 18).vector(3).parameter().start(0.0).unit("m/s")
+        .descs(&["Relative target velocity ^C v* x (law 1)", "Relative target velocity ^C v* y", "Relative target velocity ^C v* z"]);
+    N_MIN = integer("n_min", 21).parameter().start_int(1).desc("Smallest n of lambda = 1/(nT) (>= 1)");
+    N_MAX = integer("n_max", 22).parameter().start_int(30).desc("Largest n (>= n_min)");
+    V_MAX = real("v_max", 23).parameter().start(4.0).unit("m/s")
+        .desc("Velocity limit per axis for the n choice (> 0)");
+    QDOT_MAX = real("qdot_max", 24).parameter().start(25.0).unit("rad/s")
+        .desc("Joint speed limit for the n choice (> 0)");
+    LATENCY = integer("latency", 25).parameter().start_int(2).desc("Camera latency r in frames (1..=15)");
+    ESTIMATOR = integer("estimator", 26).parameter().start_int(0)
+        .desc("Ball velocity: 0 first difference, 1 alpha-beta filter");
+    ALPHA = real("alpha", 27).parameter().start(0.5).unit("1").desc("Alpha-beta position gain, (0, 1]");
+    BETA = real("beta", 28).parameter().start(0.1).unit("1").desc("Alpha-beta velocity gain, (0, 2)");
+    INTERFACE = integer("interface", 29).parameter().start_int(0)
+        .desc("p_f: 0 p_ref + (T/2)(v_ref + u) (§6.5), 1 p_ref + T u");
+}}
+fmu_kit::table! { PORTS {
+    WORKSPACE = boolean("workspace", 39).parameter().start_bool(true)
+        .desc("Hold when p_f leaves the workspace cylinder (else reachability only)");
+    WS_RADIUS = real("workspace_radius", 40).parameter().start(0.30).unit("m")
+        .desc("Workspace cylinder radius (physics.md §2.1)");
+    WS_Z_MIN = real("workspace_z_min", 41).parameter().start(-0.95).unit("m").desc("Workspace lowest z");
+    WS_Z_MAX = real("workspace_z_max", 42).parameter().start(-0.55).unit("m").desc("Workspace highest z");
+    PERIOD = real("period", 69).parameter().start(1.0 / 120.0).unit("s")
+        .desc("Visual period T (> 0); it samples on this clock whatever the communication step");
+    U = real("u", 43).input().start(0.0).unit("px").desc("Released frame: column of the ball centre");
+    V = real("v", 44).input().start(0.0).unit("px").desc("Released frame: row of the ball centre");
+    D = real("d", 45).input().start(0.0).unit("px").desc("Released frame: apparent diameter");
+    VALID = boolean("valid", 46).input().start_bool(false).desc("Released frame is valid");
+    T_CAPTURE = real("t_capture", 47).input().start(0.0).unit("s").desc("Capture time of the released frame");
+    THETA = real("theta", 48).vector(3).input().start(THETA_HOME).unit("rad")
+        .descs(&["Joint angle 1 at t_k (start: IK of home)", "Joint angle 2 at t_k", "Joint angle 3 at t_k"]);
+    P_REF = real("p_ref", 51).vector(3).input().starts(&[0.0, 0.0, -0.75]).unit("m")
+        .desc("Planner reference position {x} at t_k");
+    V_REF = real("v_ref", 54).vector(3).input().start(0.0).unit("m/s")
+        .desc("Planner reference velocity {x} at t_k");
+    P_F = real("p_f", 57).vector(3).sampled().depends_on(ALL).unit("m").desc("Planner target {x}");
+    U_CMD = real("u_cmd", 60).vector(3).sampled().depends_on(ALL).unit("m/s")
+        .desc("Camera velocity command {x}");
+    N = integer("n", 63).output().depends_on(MEAS).desc("n of lambda = 1/(nT) (0 without an estimate)");
+    STATUS = integer("status", 64).output().depends_on(ALL)
+        .desc("0 waiting, 1 tracking, 2 scaled, 10-14 hold (no estimate, workspace, unreachable, singular, ill-conditioned)");
+    E_HAT = real("e_hat", 65).vector(3).sampled().depends_on(MEAS).unit("m")
+        .descs(&["Delay-compensated error x, camera frame (0 without an estimate)", "Delay-compensated error y", "Delay-compensated error z"]);
+    HOLD = boolean("hold", 68).output().depends_on(ALL).desc("u = 0 this tick (status >= 10)");
+}}
 
-const MEAS: &[&str] = &[
-    "u",
-    "v",
-    "d",
-    "valid",
-    "t_capture",
-    "theta[1]",
-    "theta[2]",
-    "theta[3]",
-];
-const ALL: &[&str] = &[
-    "u",
-    "v",
-    "d",
-    "valid",
-    "t_capture",
-    "theta[1]",
-    "theta[2]",
-    "theta[3]",
-    "p_ref[1]",
-    "p_ref[2]",
-    "p_ref[3]",
-    "v_ref[1]",
-    "v_ref[2]",
-    "v_ref[3]",
-];
 /// θ_i = IK(home) of the default robot (physics.md §2.1), the start of the theta inputs.
 const THETA_HOME: f64 = 0.27373707754004495;
 
@@ -115,26 +110,18 @@ pub struct VisualControllerFmu {
     clock: TickClock,
     /// Visual ticks stepped since `clock.t_start`.
     ticks: u64,
-    out: Option<VcOutput>,
+    out: Option<Shown>,
 }
 
-fn vec3(v: &Values, vrs: [u32; 3]) -> Vector3<f64> {
-    Vector3::from(v.reals(vrs))
-}
+/// What the FMU shows of a tick's `VcOutput`: p_f, u_cmd, e_hat (0 without an estimate), n
+/// and the status.
+#[derive(Clone, Copy, Debug)]
+struct Shown(Vector3<f64>, Vector3<f64>, Vector3<f64>, u32, VcStatus);
 
-/// An Integer option: `choices[value]`, or an error listing the meanings.
-fn choose<T: Copy>(
-    v: &Values,
-    vr: u32,
-    var: &str,
-    choices: &[T],
-    meaning: &str,
-) -> Result<T, ModelError> {
-    let i = v.integer(vr);
-    usize::try_from(i)
-        .ok()
-        .and_then(|i| choices.get(i).copied())
-        .ok_or_else(|| bad(var, i, meaning))
+impl Shown {
+    fn of(o: &VcOutput) -> Self {
+        Shown(o.p_f, o.u, o.e_hat.unwrap_or_default(), o.n, o.status)
+    }
 }
 
 fn renamed(name: &str) -> &str {
@@ -163,8 +150,9 @@ fn settings(v: &Values) -> Result<(DeltaParams, VcConfig), ModelError> {
         .ok()
         .filter(|r| (1..=15).contains(r))
         .ok_or_else(|| bad("latency", r, "in 1..=15"))?;
-    let [n_min, n_max] = [(N_MIN, "n_min"), (N_MAX, "n_max")]
-        .map(|(vr, var)| u32::try_from(v.integer(vr)).map_err(|_| bad(var, v.integer(vr), ">= 1")));
+    let [n_min, n_max] = [N_MIN, N_MAX].map(|var| {
+        u32::try_from(v.integer(var)).map_err(|_| bad(var.name, v.integer(var), ">= 1"))
+    });
     let estimator = [
         VelocityEstimator::FirstDifference,
         VelocityEstimator::AlphaBeta {
@@ -172,34 +160,26 @@ fn settings(v: &Values) -> Result<(DeltaParams, VcConfig), ModelError> {
             beta: v.real(BETA),
         },
     ];
-    let [radius, z_min, z_max] = v.reals(WS);
+    let [radius, z_min, z_max] = v.reals([WS_RADIUS.vr, WS_Z_MIN.vr, WS_Z_MAX.vr]);
+    let law = (v.choice(LAW, &[(0, Law::Static), (1, Law::Dynamic)]))
+        .map_err(|i| bad("law", i, "0 (static) or 1 (dynamic)"))?;
+    let estimator = (v.choice(ESTIMATOR, &[(0, estimator[0]), (1, estimator[1])]))
+        .map_err(|i| bad("estimator", i, "0 (first difference) or 1 (alpha-beta)"))?;
+    let interfaces = [
+        (0, PlannerInterface::HalfSum),
+        (1, PlannerInterface::Literal),
+    ];
+    let interface = (v.choice(INTERFACE, &interfaces))
+        .map_err(|i| bad("interface", i, "0 (half-sum) or 1 (literal)"))?;
     let config = VcConfig {
-        law: choose(
-            v,
-            LAW,
-            "law",
-            &[Law::Static, Law::Dynamic],
-            "0 (static) or 1 (dynamic)",
-        )?,
-        p_star: vec3(v, P_STAR),
+        law,
+        p_star: v.vector(P_STAR),
         n_min: n_min?,
         n_max: n_max?,
         v_max: v.real(V_MAX),
         qdot_max: v.real(QDOT_MAX),
-        estimator: choose(
-            v,
-            ESTIMATOR,
-            "estimator",
-            &estimator,
-            "0 (first difference) or 1 (alpha-beta)",
-        )?,
-        interface: choose(
-            v,
-            INTERFACE,
-            "interface",
-            &[PlannerInterface::HalfSum, PlannerInterface::Literal],
-            "0 (half-sum) or 1 (literal)",
-        )?,
+        estimator,
+        interface,
         camera: CameraParams {
             latency,
             ..camera::params(v, CAMERA)
@@ -221,7 +201,7 @@ impl VisualControllerFmu {
         v: &Values,
         t: f64,
     ) -> Result<(VisualController, VcInput, VcOutput), ModelError> {
-        let [u, vv, d, t_capture] = v.reals([U, V, D, T_CAPTURE]);
+        let [u, vv, d, t_capture] = v.reals([U.vr, V.vr, D.vr, T_CAPTURE.vr]);
         let measurement = Measurement {
             u,
             v: vv,
@@ -235,9 +215,9 @@ impl VisualControllerFmu {
                 t_capture,
                 measurement,
             }),
-            theta: vec3(v, THETA),
-            p_ref: vec3(v, P_REF),
-            v_ref: vec3(v, V_REF),
+            theta: v.vector(THETA),
+            p_ref: v.vector(P_REF),
+            v_ref: v.vector(V_REF),
             v_star: self.v_star,
         };
         let mut vc = self.vc.clone();
@@ -256,65 +236,23 @@ impl Model for VisualControllerFmu {
     .stop_time(1.0)
     .period_parameter("period");
 
-    #[rustfmt::skip]
-    const VARIABLES: &'static [Variable] = fmu_support::variables![
-        &robot::variables(0), &robot::singularity_variables(EPS_S), &[
-        Variable::real("p_star[1]", P_STAR[0]).parameter().start(0.0).unit("m").desc("Target ^C p* of the ball, camera frame x (initial, law 1)"),
-        Variable::real("p_star[2]", P_STAR[1]).parameter().start(0.0).unit("m").desc("Target ^C p*, camera frame y"),
-        Variable::real("p_star[3]", P_STAR[2]).parameter().start(0.35).unit("m").desc("Target ^C p*, camera frame z (depth)"),
-        Variable::integer("law", LAW).parameter().start_int(0).desc("0 static (§6.3), 1 dynamic (§6.4)"),
-        Variable::real("v_star[1]", V_STAR[0]).parameter().start(0.0).unit("m/s").desc("Relative target velocity ^C v* x (law 1)"),
-        Variable::real("v_star[2]", V_STAR[1]).parameter().start(0.0).unit("m/s").desc("Relative target velocity ^C v* y"),
-        Variable::real("v_star[3]", V_STAR[2]).parameter().start(0.0).unit("m/s").desc("Relative target velocity ^C v* z"),
-        Variable::integer("n_min", N_MIN).parameter().start_int(1).desc("Smallest n of lambda = 1/(nT) (>= 1)"),
-        Variable::integer("n_max", N_MAX).parameter().start_int(30).desc("Largest n (>= n_min)"),
-        Variable::real("v_max", V_MAX).parameter().start(4.0).unit("m/s").desc("Velocity limit per axis for the n choice (> 0)"),
-        Variable::real("qdot_max", QDOT_MAX).parameter().start(25.0).unit("rad/s").desc("Joint speed limit for the n choice (> 0)"),
-        Variable::integer("latency", LATENCY).parameter().start_int(2).desc("Camera latency r in frames (1..=15)"),
-        Variable::integer("estimator", ESTIMATOR).parameter().start_int(0).desc("Ball velocity: 0 first difference, 1 alpha-beta filter"),
-        Variable::real("alpha", ALPHA).parameter().start(0.5).unit("1").desc("Alpha-beta position gain, (0, 1]"),
-        Variable::real("beta", BETA).parameter().start(0.1).unit("1").desc("Alpha-beta velocity gain, (0, 2)"),
-        Variable::integer("interface", INTERFACE).parameter().start_int(0).desc("p_f: 0 p_ref + (T/2)(v_ref + u) (§6.5), 1 p_ref + T u"),
-    ], &camera::variables(CAMERA), &[
-        Variable::boolean("workspace", WORKSPACE).parameter().start_bool(true).desc("Hold when p_f leaves the workspace cylinder (else reachability only)"),
-        Variable::real("workspace_radius", WS[0]).parameter().start(0.30).unit("m").desc("Workspace cylinder radius (physics.md §2.1)"),
-        Variable::real("workspace_z_min", WS[1]).parameter().start(-0.95).unit("m").desc("Workspace lowest z"),
-        Variable::real("workspace_z_max", WS[2]).parameter().start(-0.55).unit("m").desc("Workspace highest z"),
-        Variable::real("period", PERIOD).parameter().start(1.0 / 120.0).unit("s").desc("Visual period T (> 0); it samples on this clock whatever the communication step"),
-        Variable::real("u", U).input().start(0.0).unit("px").desc("Released frame: column of the ball centre"),
-        Variable::real("v", V).input().start(0.0).unit("px").desc("Released frame: row of the ball centre"),
-        Variable::real("d", D).input().start(0.0).unit("px").desc("Released frame: apparent diameter"),
-        Variable::boolean("valid", VALID).input().start_bool(false).desc("Released frame is valid"),
-        Variable::real("t_capture", T_CAPTURE).input().start(0.0).unit("s").desc("Capture time of the released frame"),
-        Variable::real("theta[1]", THETA[0]).input().start(THETA_HOME).unit("rad").desc("Joint angle 1 at t_k (start: IK of home)"),
-        Variable::real("theta[2]", THETA[1]).input().start(THETA_HOME).unit("rad").desc("Joint angle 2 at t_k"),
-        Variable::real("theta[3]", THETA[2]).input().start(THETA_HOME).unit("rad").desc("Joint angle 3 at t_k"),
-        Variable::real("p_ref[1]", P_REF[0]).input().start(0.0).unit("m").desc("Planner reference position x at t_k"),
-        Variable::real("p_ref[2]", P_REF[1]).input().start(0.0).unit("m").desc("Planner reference position y at t_k"),
-        Variable::real("p_ref[3]", P_REF[2]).input().start(-0.75).unit("m").desc("Planner reference position z at t_k"),
-        Variable::real("v_ref[1]", V_REF[0]).input().start(0.0).unit("m/s").desc("Planner reference velocity x at t_k"),
-        Variable::real("v_ref[2]", V_REF[1]).input().start(0.0).unit("m/s").desc("Planner reference velocity y at t_k"),
-        Variable::real("v_ref[3]", V_REF[2]).input().start(0.0).unit("m/s").desc("Planner reference velocity z at t_k"),
-        Variable::real("p_f[1]", P_F[0]).output().depends_on(ALL).variability(Variability::Discrete).unit("m").desc("Planner target x"),
-        Variable::real("p_f[2]", P_F[1]).output().depends_on(ALL).variability(Variability::Discrete).unit("m").desc("Planner target y"),
-        Variable::real("p_f[3]", P_F[2]).output().depends_on(ALL).variability(Variability::Discrete).unit("m").desc("Planner target z"),
-        Variable::real("u_cmd[1]", U_CMD[0]).output().depends_on(ALL).variability(Variability::Discrete).unit("m/s").desc("Camera velocity command x"),
-        Variable::real("u_cmd[2]", U_CMD[1]).output().depends_on(ALL).variability(Variability::Discrete).unit("m/s").desc("Camera velocity command y"),
-        Variable::real("u_cmd[3]", U_CMD[2]).output().depends_on(ALL).variability(Variability::Discrete).unit("m/s").desc("Camera velocity command z"),
-        Variable::integer("n", N).output().depends_on(MEAS).desc("n of lambda = 1/(nT) (0 without an estimate)"),
-        Variable::integer("status", STATUS).output().depends_on(ALL).desc("0 waiting, 1 tracking, 2 scaled, 10-14 hold (no estimate, workspace, unreachable, singular, ill-conditioned)"),
-        Variable::real("e_hat[1]", E_HAT[0]).output().depends_on(MEAS).variability(Variability::Discrete).unit("m").desc("Delay-compensated error x, camera frame (0 without an estimate)"),
-        Variable::real("e_hat[2]", E_HAT[1]).output().depends_on(MEAS).variability(Variability::Discrete).unit("m").desc("Delay-compensated error y"),
-        Variable::real("e_hat[3]", E_HAT[2]).output().depends_on(MEAS).variability(Variability::Discrete).unit("m").desc("Delay-compensated error z"),
-        Variable::boolean("hold", HOLD).output().depends_on(ALL).desc("u = 0 this tick (status >= 10)"),
-    ]];
+    const VARIABLES: &'static [Variable] = fmu_kit::variables![
+        &robot::variables(0),
+        &robot::singularity_variables(EPS_S),
+        SETTINGS,
+        &camera::variables(CAMERA),
+        PORTS,
+    ];
+
+    /// The start time, the ticks so far, the controller's state and the last outputs.
+    type State = (f64, u64, SavedState, Option<SavedOutput>);
 
     fn new(v: &Values) -> Result<Self, ModelError> {
         let clock = TickClock::new(fmu_support::period(v, PERIOD)?);
         let (robot, config) = settings(v)?;
         let delta = robot::delta(robot)?;
         let vc = VisualController::new(config).map_err(vc_error)?;
-        let v_star = vec3(v, V_STAR);
+        let v_star = v.vector(V_STAR);
         Ok(VisualControllerFmu {
             delta,
             vc,
@@ -338,7 +276,7 @@ impl Model for VisualControllerFmu {
         }
         // The master's time k/R of this point exactly: n p/q is rounded once, as k/R is.
         match self.tick(v, self.clock.time(self.ticks)) {
-            Ok((_, _, out)) => self.out = Some(out),
+            Ok((_, _, out)) => self.out = Some(Shown::of(&out)),
             // Inputs that give no tick yet (the last frame again, read right after a step):
             // keep the last outputs; fmi2DoStep reports the error if the inputs keep it.
             Err(_) if self.out.is_some() => {}
@@ -352,163 +290,69 @@ impl Model for VisualControllerFmu {
         self.vc = vc;
         // The last tick computed: what reads at t + h show until new inputs give a new tick
         // (a Jacobi master reads before it sets them; the frame is then the consumed one).
-        self.out = Some(out);
+        self.out = Some(Shown::of(&out));
         self.ticks += 1;
         Ok(())
     }
 
     fn get_real(&self, vr: u32) -> Option<f64> {
-        let out = self.out.as_ref()?;
-        let e_hat = out.e_hat.unwrap_or_default();
-        pick(vr, P_F, &out.p_f)
-            .or_else(|| pick(vr, U_CMD, &out.u))
-            .or_else(|| pick(vr, E_HAT, &e_hat))
+        let Shown(p_f, u, e_hat, ..) = self.out?;
+        read!(vr; P_F => p_f, U_CMD => u, E_HAT => e_hat)
     }
 
     fn get_integer(&self, vr: u32) -> Option<i32> {
-        let out = self.out.as_ref()?;
-        match vr {
-            N => i32::try_from(out.n).ok(),
-            STATUS => Some(out.status.code()),
-            _ => None,
-        }
+        let Shown(.., n, status) = self.out?;
+        read!(vr; N => i32::try_from(n).ok(), STATUS => status.code())
     }
 
     fn get_boolean(&self, vr: u32) -> Option<bool> {
-        let out = self.out.as_ref()?;
-        (vr == HOLD).then_some(matches!(out.status, VcStatus::Hold(_)))
+        let status = self.out?.4;
+        read!(vr; HOLD => matches!(status, VcStatus::Hold(_)))
     }
 
-    fn period(&self) -> Option<f64> {
-        Some(self.vc.config().period)
+    fn state(&self) -> Self::State {
+        let s = self.vc.state();
+        let state = (s.p_star, s.last_frame, s.estimate, s.poses, s.started);
+        let out = self.out.map(|o| (o.0, o.1, o.2, o.3, o.4.code()));
+        (self.clock.t_start, self.ticks, state, out)
     }
 
-    fn save_state(&self, w: &mut StateWriter) {
-        w.f64(self.clock.t_start);
-        w.u64(self.ticks);
-        state_to(w, &self.vc.state());
-        w.bool(self.out.is_some());
-        if let Some(out) = &self.out {
-            output_to(w, out);
-        }
-    }
-
-    fn load_state(&mut self, r: &mut StateReader<'_>) -> Result<(), ModelError> {
-        self.clock.t_start = r.f64()?;
-        self.ticks = r.u64()?;
-        let state = state_from(r)?;
+    fn restore(&mut self, (t_start, ticks, state, out): Self::State) -> Result<(), ModelError> {
+        (self.clock.t_start, self.ticks) = (t_start, ticks);
+        let (p_star, last_frame, estimate, poses, started) = state;
+        let state = VcState {
+            p_star,
+            last_frame,
+            estimate,
+            poses,
+            started,
+        };
         self.vc.restore(&state).map_err(vc_error)?;
-        self.out = if r.bool()? {
-            Some(output_from(r)?)
-        } else {
-            None
+        self.out = match out {
+            None => None,
+            Some((p_f, u, e_hat, n, code)) => {
+                let status = VcStatus::from_code(code).ok_or_else(|| {
+                    ModelError::new(format!("serialized FMU state: bad status {code}"))
+                })?;
+                Some(Shown(p_f, u, e_hat, n, status))
+            }
         };
         Ok(())
     }
 }
 
-fn vec_to(w: &mut StateWriter, x: &Vector3<f64>) {
-    x.iter().for_each(|&x| w.f64(x));
-}
-
-fn vec_from(r: &mut StateReader<'_>) -> Result<Vector3<f64>, ModelError> {
-    Ok(Vector3::new(r.f64()?, r.f64()?, r.f64()?))
-}
-
-/// A present flag, then the value if present.
-fn opt_to<T>(w: &mut StateWriter, x: &Option<T>, put: impl Fn(&mut StateWriter, &T)) {
-    w.bool(x.is_some());
-    if let Some(x) = x {
-        put(w, x);
-    }
-}
-
-fn opt_from<T>(
-    r: &mut StateReader<'_>,
-    get: impl Fn(&mut StateReader<'_>) -> Result<T, ModelError>,
-) -> Result<Option<T>, ModelError> {
-    if r.bool()? {
-        get(r).map(Some)
-    } else {
-        Ok(None)
-    }
-}
-
-fn timed_to(w: &mut StateWriter, (t, x): &(f64, Vector3<f64>)) {
-    w.f64(*t);
-    vec_to(w, x);
-}
-
-fn timed_from(r: &mut StateReader<'_>) -> Result<(f64, Vector3<f64>), ModelError> {
-    Ok((r.f64()?, vec_from(r)?))
-}
-
-/// `VcState` (physics.md §6.2–§6.4): 3 + 4 + 6 + 4 × poses f64, three flags, the pose count.
-fn state_to(w: &mut StateWriter, s: &VcState) {
-    vec_to(w, &s.p_star);
-    opt_to(w, &s.last_frame, timed_to);
-    opt_to(w, &s.estimate, |w, (p, v)| {
-        vec_to(w, p);
-        vec_to(w, v);
-    });
-    w.u64(s.poses.len() as u64);
-    s.poses.iter().for_each(|p| timed_to(w, p));
-    w.bool(s.started);
-}
-
-fn state_from(r: &mut StateReader<'_>) -> Result<VcState, ModelError> {
-    let p_star = vec_from(r)?;
-    let last_frame = opt_from(r, timed_from)?;
-    let estimate = opt_from(r, |r| Ok((vec_from(r)?, vec_from(r)?)))?;
-    let n = r.u64()?;
-    if n > POSE_BUFFER_LEN as u64 {
-        return Err(ModelError::new(format!(
-            "serialized FMU state: {n} poses, at most {POSE_BUFFER_LEN}"
-        )));
-    }
-    let poses = (0..n).map(|_| timed_from(r)).collect::<Result<_, _>>()?;
-    Ok(VcState {
-        p_star,
-        last_frame,
-        estimate,
-        poses,
-        started: r.bool()?,
-    })
-}
-
-/// The last outputs, every field (the kit may read them without a new tick).
-fn output_to(w: &mut StateWriter, o: &VcOutput) {
-    [o.p_f, o.u, o.p_star, o.camera_position]
-        .iter()
-        .for_each(|x| vec_to(w, x));
-    w.u64(u64::from(o.n));
-    w.i32(o.status.code());
-    opt_to(w, &o.e_hat, vec_to);
-    opt_to(w, &o.ball, timed_to);
-    opt_to(w, &o.ball_velocity, vec_to);
-}
-
-fn output_from(r: &mut StateReader<'_>) -> Result<VcOutput, ModelError> {
-    let [p_f, u, p_star, camera_position] =
-        [vec_from(r)?, vec_from(r)?, vec_from(r)?, vec_from(r)?];
-    let n = r.u64()?;
-    let n = u32::try_from(n)
-        .map_err(|_| ModelError::new(format!("serialized FMU state: bad n = {n}")))?;
-    let code = r.i32()?;
-    let status = VcStatus::from_code(code)
-        .ok_or_else(|| ModelError::new(format!("serialized FMU state: bad status {code}")))?;
-    Ok(VcOutput {
-        p_f,
-        u,
-        n,
-        status,
-        e_hat: opt_from(r, vec_from)?,
-        ball: opt_from(r, timed_from)?,
-        ball_velocity: opt_from(r, vec_from)?,
-        p_star,
-        camera_position,
-    })
-}
+/// `VcState` (physics.md §6.2–§6.4): p*, the last frame (t, p), the estimate (p̂, v̂), the
+/// poses (t, ^W p_C), started.
+type SavedState = (
+    V3,
+    Option<(f64, V3)>,
+    Option<(V3, V3)>,
+    Vec<(f64, V3)>,
+    bool,
+);
+/// `Shown`, the status as its code.
+type SavedOutput = (V3, V3, V3, u32, i32);
+type V3 = Vector3<f64>;
 
 #[cfg(test)]
 mod tests {
