@@ -283,16 +283,17 @@ fn strict_reader_accepts_every_variable_kind_and_a_periodic_model() {
     use fmu_kit::{ModelInfo, Variability, Variable};
     use std::str::FromStr as _;
     let info = ModelInfo::periodic("every_kind", "all kinds", 1, 120).stop_time(1.0);
+    const THETA1: Variable = Variable::real("theta[1]", 3).input().start(0.0).unit("rad");
     let vars = [
         Variable::real("k", 0).tunable().start(2.0).unit("N.m/rad"),
         Variable::integer("n", 1).parameter().start_int(3),
         Variable::boolean("b", 2).parameter().start_bool(true),
-        Variable::real("theta[1]", 3).input().start(0.0).unit("rad"),
+        THETA1,
         Variable::integer("mode", 4).input().start_int(0),
         Variable::real("tau[1]", 5)
             .output()
             .variability(Variability::Discrete)
-            .depends_on(&["theta[1]"])
+            .depends_on(&[THETA1])
             .unit("N.m"),
         Variable::boolean("valid", 6).output().no_feedthrough(),
         Variable::real("R[1,2]", 7).output(),
@@ -305,7 +306,7 @@ fn strict_reader_accepts_every_variable_kind_and_a_periodic_model() {
         .unwrap_or_else(|e| panic!("fmi rejects the kit's XML: {e:?}\n{xml}"));
     assert_eq!(md.model_variables.variables.len(), vars.len());
     for (sv, v) in md.model_variables.variables.iter().zip(&vars) {
-        assert_eq!(sv.name, v.name);
+        assert_eq!(sv.name, v.name());
         assert_eq!(sv.value_reference, v.vr);
     }
     let cs = md.co_simulation.as_ref().unwrap();
