@@ -18,7 +18,7 @@
 //! `observer_substeps` RKMK4 steps, its force using τ; observer 0 latches (R̂, ω̂) = (R_m, ω_m)
 //! of t. R_ref by RKMK4 of Ṙ_ref = R_ref ω_ref(t)^ in steps of at most 1e-4 s.
 
-use fmu_kit::{Model, ModelError, ModelInfo, Values, Variable, export_fmi2, read};
+use fmu_kit::{Model, ModelError, ModelInfo, Value, Values, Variable, export_fmi2, read};
 use models::attitude::{
     AttitudeReference, ControlOutput, FeedForward, GeometricController, PdGains,
 };
@@ -262,7 +262,7 @@ impl Model for AttitudeController {
         Ok(())
     }
 
-    fn get_real(&self, vr: u32) -> Option<f64> {
+    fn get(&self, vr: u32) -> Option<Value> {
         let (out, est) = (self.out.as_ref()?, self.estimate());
         read!(vr;
             TAU => out.torque,

@@ -13,7 +13,7 @@
 //! increment): deterministic for a given seed, the same however often the outputs are read,
 //! and restored by FMU state get/set. R_m stays orthogonal, as the observers require.
 
-use fmu_kit::{Model, ModelError, ModelInfo, Values, Variable, export_fmi2, read};
+use fmu_kit::{Model, ModelError, ModelInfo, Value, Values, Variable, export_fmi2, read};
 use models::camera::NoiseRng;
 use models::rigid_body::check_rotation;
 use models::so3::exp;
@@ -29,17 +29,13 @@ fmu_kit::table! { TABLE {
     PERIOD = real("period", 0).parameter().start(1e-3).unit("s")
         .desc("Sampling period (> 0); it samples on this clock whatever the communication step");
     NOISE = boolean("noise", 1).parameter().start_bool(false).desc("Add seeded Gaussian noise");
-    SIGMA_R = real("sigma_R", 2).parameter().start(1e-3).unit("rad")
-        .desc("Attitude noise: R_m = R exp(n^), n ~ N(0, sigma_R^2 1)");
-    SIGMA_OMEGA = real("sigma_omega", 3).parameter().start(1e-3).unit("rad/s")
-        .desc("Angular-velocity noise standard deviation");
+    SIGMA_R = real("sigma_R", 2).parameter().start(1e-3).unit("rad").desc("Attitude noise: R_m = R exp(n^), n ~ N(0, sigma_R^2 1)");
+    SIGMA_OMEGA = real("sigma_omega", 3).parameter().start(1e-3).unit("rad/s").desc("Angular-velocity noise standard deviation");
     SEED = integer("seed", 4).parameter().start_int(1).desc("Noise seed (same seed, same noise)");
     R = real("R", 10).matrix(3, 3).input().starts(IDENTITY).unit("1").desc("True attitude R");
     OMEGA = real("omega", 19).vector(3).input().start(0.0).unit("rad/s").desc("True body angular velocity");
-    R_M = real("R_m", 30).matrix(3, 3).sampled().depends_on(&[R]).unit("1")
-        .desc("Measured attitude R_m = R exp(n^)");
-    OMEGA_M = real("omega_m", 39).vector(3).sampled().depends_elementwise(&OMEGA).unit("rad/s")
-        .desc("Measured angular velocity");
+    R_M = real("R_m", 30).matrix(3, 3).sampled().depends_on(&[R]).unit("1").desc("Measured attitude R_m = R exp(n^)");
+    OMEGA_M = real("omega_m", 39).vector(3).sampled().depends_elementwise(&OMEGA).unit("rad/s").desc("Measured angular velocity");
 }}
 
 /// The sensor: noise settings and the noise of the current sample.
@@ -75,9 +71,6 @@ impl Model for AttitudeSensor {
     .period_parameter("period");
 
     const VARIABLES: &'static [Variable] = fmu_kit::variables![TABLE];
-
-    /// The sample count (the noise is drawn again from it).
-    type State = u64;
 
     fn new(p: &Values) -> Result<Self, ModelError> {
         let period = p.real(PERIOD);
@@ -123,19 +116,12 @@ impl Model for AttitudeSensor {
         Ok(())
     }
 
-    fn get_real(&self, vr: u32) -> Option<f64> {
+    fn get(&self, vr: u32) -> Option<Value> {
         read!(vr; R_M => self.r_m, OMEGA_M => self.omega_m)
     }
 
-    fn state(&self) -> u64 {
-        self.sample
-    }
-
-    fn restore(&mut self, sample: u64) -> Result<(), ModelError> {
-        self.sample = sample;
-        self.draw();
-        Ok(())
-    }
+    // The noise is drawn again from the sample count.
+    fmu_kit::state!(sample: u64; Self::draw);
 }
 
 export_fmi2!(AttitudeSensor);

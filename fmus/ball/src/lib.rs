@@ -12,7 +12,7 @@
 //! Errors: an unknown mode, k_D < 0, max_step ≤ 0, circle_radius ≤ 0 (at
 //! fmi2ExitInitializationMode); a non-finite state during a step.
 
-use fmu_kit::{Model, ModelError, ModelInfo, Unit, Values, Variable, export_fmi2, read};
+use fmu_kit::{Model, ModelError, ModelInfo, Unit, Value, Values, Variable, export_fmi2, read};
 use models::ball::{Ball, BallError, BallMode, BallParams, Circle, H_MAX_DEFAULT};
 use nalgebra::Vector3;
 use std::f64::consts::PI;
@@ -21,28 +21,23 @@ use std::f64::consts::PI;
 const K_D_DEFAULT: f64 = 0.5 * 1.20 * 0.45 * PI * 0.020 * 0.020 / 0.0027;
 
 fmu_kit::table! { TABLE {
-    MODE = integer("mode", 0).parameter().start_int(0)
-        .desc("0 full flight, 1 constant velocity, 2 circle, 3 ballistic without drag");
+    MODE = integer("mode", 0).parameter().start_int(0).desc("0 full flight, 1 constant velocity, 2 circle, 3 ballistic without drag");
     P0 = real("p0", 1).vector(3).parameter().starts(&[0.0, 0.0, -1.15]).unit("m")
         .descs(&["Initial position x (modes 0, 1, 3)", "Initial position y", "Initial position z (0.35 m below the camera at home)"]);
     V0 = real("v0", 4).vector(3).parameter().starts(&[0.2, -0.1, 0.05]).unit("m/s")
         .descs(&["Initial velocity x (modes 0, 1, 3)", "Initial velocity y", "Initial velocity z"]);
-    K_D = real("k_D", 7).parameter().start(K_D_DEFAULT).unit("1/m")
-        .desc("Quadratic drag constant (>= 0, physics.md §6.1)");
+    K_D = real("k_D", 7).parameter().start(K_D_DEFAULT).unit("1/m").desc("Quadratic drag constant (>= 0, physics.md §6.1)");
     K_M = real("k_M", 8).parameter().start(0.0).unit("1").desc("Magnus constant");
     SPIN = real("spin", 9).vector(3).parameter().start(0.0).unit("rad/s").desc("Spin omega_s {x}");
     G = real("g", 12).parameter().start(9.81).unit("m/s2").desc("Gravity, along -e_z");
     CENTER = real("circle_center", 13).vector(3).parameter().starts(&[0.0, 0.0, -1.15]).unit("m")
         .descs(&["Circle centre x (mode 2)", "Circle centre y", "Circle centre z"]);
     RADIUS = real("circle_radius", 16).parameter().start(0.15).unit("m").desc("Circle radius (> 0)");
-    SPEED = real("circle_speed", 17).parameter().start(1.0).unit("m/s")
-        .desc("Speed on the circle (> 0 counter-clockwise seen from +z)");
-    PHASE = real("circle_phase", 18).parameter().start(0.0).unit("rad")
-        .desc("Angle on the circle at t = 0, from +x");
+    SPEED = real("circle_speed", 17).parameter().start(1.0).unit("m/s").desc("Speed on the circle (> 0 counter-clockwise seen from +z)");
+    PHASE = real("circle_phase", 18).parameter().start(0.0).unit("rad").desc("Angle on the circle at t = 0, from +x");
     SPIN_UP = real("circle_spin_up", 26).parameter().start(0.0).unit("s")
         .desc("Time to ramp the angular rate linearly from 0 to full speed (0 = full speed at t = 0)");
-    MAX_STEP = real("max_step", 19).parameter().start(H_MAX_DEFAULT).unit("s")
-        .desc("Largest RK4 sub-step (> 0)");
+    MAX_STEP = real("max_step", 19).parameter().start(H_MAX_DEFAULT).unit("s").desc("Largest RK4 sub-step (> 0)");
     P = real("p", 20).vector(3).output().no_feedthrough().unit("m").desc("Ball position {x}");
     V = real("v", 23).vector(3).output().no_feedthrough().unit("m/s").desc("Ball velocity {x}");
 }}
@@ -140,7 +135,7 @@ impl Model for BallFmu {
         Ok(())
     }
 
-    fn get_real(&self, vr: u32) -> Option<f64> {
+    fn get(&self, vr: u32) -> Option<Value> {
         read!(vr; P => self.ball.position(), V => self.ball.velocity())
     }
 

@@ -20,7 +20,7 @@
 //! frames waiting in the latency buffer and the released frame: 75 + 41 (r − 1) bytes of model
 //! state (116 at r = 2) whatever the run length.
 
-use fmu_kit::{Model, ModelError, ModelInfo, Values, Variable, export_fmi2, read};
+use fmu_kit::{Model, ModelError, ModelInfo, Value, Values, Variable, export_fmi2, read};
 use fmu_support::camera;
 use models::camera::{
     Camera, CameraParams, Frame, Measurement, NoiseParams, NoiseRng, NoiseRngState,
@@ -29,31 +29,21 @@ use std::collections::VecDeque;
 
 // Value references 0..=8 are the intrinsics f … offset[3] (`fmu_support::camera`).
 fmu_kit::table! { TABLE {
-    LATENCY = integer("latency", 9).parameter().start_int(2)
-        .desc("Latency r in frames (>= 1): frame k is released at t_{k+r}");
+    LATENCY = integer("latency", 9).parameter().start_int(2).desc("Latency r in frames (>= 1): frame k is released at t_{k+r}");
     NOISE = boolean("noise", 10).parameter().start_bool(false).desc("Gaussian pixel noise on");
-    SIGMA_UV = real("sigma_uv", 11).parameter().start(0.1).unit("px")
-        .desc("Noise standard deviation of u and v (>= 0)");
-    SIGMA_D = real("sigma_d", 12).parameter().start(0.2).unit("px")
-        .desc("Noise standard deviation of d (>= 0)");
+    SIGMA_UV = real("sigma_uv", 11).parameter().start(0.1).unit("px").desc("Noise standard deviation of u and v (>= 0)");
+    SIGMA_D = real("sigma_d", 12).parameter().start(0.2).unit("px").desc("Noise standard deviation of d (>= 0)");
     SEED = integer("seed", 13).parameter().start_int(1).desc("Noise generator seed (same seed, same noise)");
     PERIOD = real("period", 26).parameter().start(1.0 / 120.0).unit("s")
         .desc("Frame period T (> 0); it samples on this clock whatever the communication step");
     P = real("P", 14).vector(3).input().starts(&[0.0, 0.0, -0.75]).unit("m").desc("Platform position {x}");
-    P_BALL = real("p_ball", 17).vector(3).input().starts(&[0.0, 0.0, -1.15]).unit("m")
-        .desc("Ball position {x}");
-    U = real("u", 20).sampled().no_feedthrough().unit("px")
-        .desc("Column of the ball centre in the released frame");
-    V = real("v", 21).sampled().no_feedthrough().unit("px")
-        .desc("Row of the ball centre");
-    D = real("d", 22).sampled().no_feedthrough().unit("px")
-        .desc("Apparent ball diameter");
-    VALID = boolean("valid", 23).output().no_feedthrough()
-        .desc("Ball in front of the lens and inside the image");
-    T_CAPTURE = real("t_capture", 24).sampled().no_feedthrough().unit("s")
-        .desc("Capture time of the released frame");
-    FRAME = integer("frame", 25).output().no_feedthrough()
-        .desc("Index of the released frame (-1 before the first)");
+    P_BALL = real("p_ball", 17).vector(3).input().starts(&[0.0, 0.0, -1.15]).unit("m").desc("Ball position {x}");
+    U = real("u", 20).sampled().no_feedthrough().unit("px").desc("Column of the ball centre in the released frame");
+    V = real("v", 21).sampled().no_feedthrough().unit("px").desc("Row of the ball centre");
+    D = real("d", 22).sampled().no_feedthrough().unit("px").desc("Apparent ball diameter");
+    VALID = boolean("valid", 23).output().no_feedthrough().desc("Ball in front of the lens and inside the image");
+    T_CAPTURE = real("t_capture", 24).sampled().no_feedthrough().unit("s").desc("Capture time of the released frame");
+    FRAME = integer("frame", 25).output().no_feedthrough().desc("Index of the released frame (-1 before the first)");
 }}
 
 /// The camera: measurement model, latency buffer, the released frame.
@@ -143,23 +133,17 @@ impl Model for CameraFmu {
         Ok(())
     }
 
-    fn get_real(&self, vr: u32) -> Option<f64> {
+    fn get(&self, vr: u32) -> Option<Value> {
         let (f, m) = (self.released, self.released.map(|f| f.measurement));
+        let index = |f: Frame| i32::try_from(f.index).unwrap_or(i32::MAX);
         read!(vr;
             U => m.map_or(0.0, |m| m.u),
             V => m.map_or(0.0, |m| m.v),
             D => m.map_or(0.0, |m| m.d),
+            VALID => m.is_some_and(|m| m.valid),
             T_CAPTURE => f.map_or(0.0, |f| f.t_capture),
+            FRAME => f.map_or(-1, index),
         )
-    }
-
-    fn get_integer(&self, vr: u32) -> Option<i32> {
-        let index = |f: Frame| i32::try_from(f.index).unwrap_or(i32::MAX);
-        read!(vr; FRAME => self.released.map_or(-1, index))
-    }
-
-    fn get_boolean(&self, vr: u32) -> Option<bool> {
-        read!(vr; VALID => self.released.is_some_and(|f| f.measurement.valid))
     }
 
     fn state(&self) -> Self::State {

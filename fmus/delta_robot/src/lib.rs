@@ -15,7 +15,7 @@
 //! Errors: parameters that make the robot impossible (fmi2ExitInitializationMode), no FK
 //! solution or a singular Jacobian during a step. FMU state get/set/serialize: supported.
 
-use fmu_kit::{Model, ModelError, ModelInfo, Unit, Values, Variable, export_fmi2, read};
+use fmu_kit::{Model, ModelError, ModelInfo, Unit, Value, Values, Variable, export_fmi2, read};
 use fmu_support::robot;
 use models::delta::{Delta, DeltaState, JointStops};
 use nalgebra::Vector3;
@@ -43,8 +43,7 @@ fmu_kit::table! { PORTS {
     DP = real("dP", 36).vector(3).output().no_feedthrough().unit("m/s")
         .descs(&["Platform velocity x = (J dtheta)_1", "Platform velocity y", "Platform velocity z"]);
     KAPPA = real("kappa", 39).output().no_feedthrough().unit("1").desc("Condition number of J");
-    SINGULAR = boolean("singular", 40).output().no_feedthrough()
-        .desc("Inverse or direct singularity flag, or kappa > kappa_max");
+    SINGULAR = boolean("singular", 40).output().no_feedthrough().desc("Inverse or direct singularity flag, or kappa > kappa_max");
     ENERGY = real("energy", 41).output().no_feedthrough().unit("J").desc("Total energy T + V");
 }}
 
@@ -129,22 +128,19 @@ impl Model for DeltaRobot {
         Ok(())
     }
 
-    fn get_real(&self, vr: u32) -> Option<f64> {
+    fn get(&self, vr: u32) -> Option<Value> {
         let (x, (p, dp)) = (&self.x, &self.motion);
+        // (θ, P) passed the pose check of `platform_motion`, so these succeed.
+        let singularity = || self.delta.singularity(&x.theta, p).ok();
         read!(vr;
             THETA => x.theta,
             DTHETA => x.dtheta,
             P => *p,
             DP => *dp,
-            // (θ, P) passed the pose check of `platform_motion`, so these succeed.
-            KAPPA => self.delta.singularity(&x.theta, p).ok().map(|s| s.kappa),
+            KAPPA => singularity().map(|s| s.kappa),
+            SINGULAR => singularity().map(|s| s.refuses_motion()),
             ENERGY => self.delta.energy(x).ok(),
         )
-    }
-
-    fn get_boolean(&self, vr: u32) -> Option<bool> {
-        let (theta, p) = (&self.x.theta, &self.motion.0);
-        read!(vr; SINGULAR => self.delta.singularity(theta, p).ok().map(|s| s.refuses_motion()))
     }
 
     fn state(&self) -> Self::State {

@@ -10,7 +10,7 @@
 //! `theta_m = round(theta / q) q` (or `theta_m = theta` when counts_per_rev = 0),
 //! `dtheta_m = dtheta`. The model has no state: its outputs are the held samples of the inputs.
 
-use fmu_kit::{Model, ModelError, ModelInfo, Values, Variable, export_fmi2, read};
+use fmu_kit::{Model, ModelError, ModelInfo, Value, Values, Variable, export_fmi2, read};
 use std::f64::consts::PI;
 
 fmu_kit::table! { TABLE {
@@ -18,10 +18,8 @@ fmu_kit::table! { TABLE {
         .desc("Encoder counts per revolution; 0 = no quantisation (physics.md §7 option: 65536)");
     THETA = real("theta", 1).vector(3).input().start(0.0).unit("rad").desc("Joint angle {i} of the plant");
     DTHETA = real("dtheta", 4).vector(3).input().start(0.0).unit("rad/s").desc("Joint rate {i} of the plant");
-    THETA_M = real("theta_m", 7).vector(3).sampled().unit("rad").depends_elementwise(&THETA)
-        .desc("Measured joint angle {i}");
-    DTHETA_M = real("dtheta_m", 10).vector(3).sampled().unit("rad/s").depends_elementwise(&DTHETA)
-        .desc("Measured joint rate {i}");
+    THETA_M = real("theta_m", 7).vector(3).sampled().unit("rad").depends_elementwise(&THETA).desc("Measured joint angle {i}");
+    DTHETA_M = real("dtheta_m", 10).vector(3).sampled().unit("rad/s").depends_elementwise(&DTHETA).desc("Measured joint rate {i}");
 }}
 
 /// The encoders: the quantum q (0 = exact) and the last sample.
@@ -43,9 +41,6 @@ impl Model for Encoders {
 
     const VARIABLES: &'static [Variable] = fmu_kit::variables![TABLE];
 
-    // Stateless: the outputs are recomputed from the inputs, which the kit saves.
-    type State = ();
-
     fn new(v: &Values) -> Result<Self, ModelError> {
         let counts = v.integer(COUNTS_PER_REV);
         if counts < 0 {
@@ -65,10 +60,6 @@ impl Model for Encoders {
         })
     }
 
-    fn step(&mut self, _v: &Values, _t: f64, _h: f64) -> Result<(), ModelError> {
-        Ok(())
-    }
-
     fn outputs(&mut self, v: &Values) -> Result<(), ModelError> {
         let q = self.quantum;
         self.theta_m = v
@@ -78,15 +69,12 @@ impl Model for Encoders {
         Ok(())
     }
 
-    fn get_real(&self, vr: u32) -> Option<f64> {
+    fn get(&self, vr: u32) -> Option<Value> {
         read!(vr; THETA_M => self.theta_m, DTHETA_M => self.dtheta_m)
     }
 
-    fn state(&self) {}
-
-    fn restore(&mut self, (): ()) -> Result<(), ModelError> {
-        Ok(())
-    }
+    // Stateless: the outputs are recomputed from the inputs, which the kit saves.
+    fmu_kit::state!();
 }
 
 export_fmi2!(Encoders);

@@ -8,7 +8,7 @@
 //! y' = (u - y) / T_c, discretised exactly for u held over [t, t + h]:
 //! y(t + h) = u + (y(t) - u) exp(-h / T_c).
 
-use fmu_kit::{Model, ModelError, ModelInfo, Values, Variable, export_fmi2, read};
+use fmu_kit::{Model, ModelError, ModelInfo, Value, Values, Variable, export_fmi2, read};
 
 fmu_kit::table! { TABLE {
     T_C = real("T_c", 0).parameter().start(1.0).unit("s").desc("Time constant (> 0)");
@@ -37,8 +37,6 @@ impl Model for FirstOrder {
 
     const VARIABLES: &'static [Variable] = fmu_kit::variables![TABLE];
 
-    type State = (f64, i64);
-
     fn new(p: &Values) -> Result<Self, ModelError> {
         let t_c = p.real(T_C);
         if !(t_c > 0.0 && t_c.is_finite()) {
@@ -64,18 +62,11 @@ impl Model for FirstOrder {
         Ok(())
     }
 
-    fn get_real(&self, vr: u32) -> Option<f64> {
+    fn get(&self, vr: u32) -> Option<Value> {
         read!(vr; Y => self.y)
     }
 
-    fn state(&self) -> (f64, i64) {
-        (self.y, self.steps)
-    }
-
-    fn restore(&mut self, (y, steps): (f64, i64)) -> Result<(), ModelError> {
-        (self.y, self.steps) = (y, steps);
-        Ok(())
-    }
+    fmu_kit::state!(y: f64, steps: i64);
 }
 
 export_fmi2!(FirstOrder);

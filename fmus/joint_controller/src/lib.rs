@@ -16,7 +16,7 @@
 //! The robot model (H … r_b) has the names and defaults of delta_robot.
 //! Errors: an unreachable or singular P_d, a segment duration ≤ 0, invalid gains or robot.
 
-use fmu_kit::{Model, ModelError, ModelInfo, Values, Variable, export_fmi2, read};
+use fmu_kit::{Model, ModelError, ModelInfo, Value, Values, Variable, export_fmi2, read};
 use fmu_support::robot;
 use models::delta::Delta;
 use models::joint_control::{JointCommand, JointController, JointGains};
@@ -71,9 +71,6 @@ impl Model for JointControl {
 
     const VARIABLES: &'static [Variable] = fmu_kit::variables![&robot::variables(0), TABLE];
 
-    /// The time of the current communication point (the command is recomputed).
-    type State = f64;
-
     fn new(v: &Values) -> Result<Self, ModelError> {
         let gains = JointGains {
             kp: v.real(K_P),
@@ -124,23 +121,18 @@ impl Model for JointControl {
         Ok(())
     }
 
-    fn get_real(&self, vr: u32) -> Option<f64> {
+    fn get(&self, vr: u32) -> Option<Value> {
         let cmd = self.cmd.as_ref()?;
-        read!(vr; TAU => cmd.tau, P_D => cmd.reference.p, THETA_D => cmd.theta_d)
+        read!(vr;
+            TAU => cmd.tau,
+            P_D => cmd.reference.p,
+            THETA_D => cmd.theta_d,
+            SATURATED => cmd.any_saturated(),
+        )
     }
 
-    fn get_boolean(&self, vr: u32) -> Option<bool> {
-        read!(vr; SATURATED => self.cmd.as_ref().map(JointCommand::any_saturated))
-    }
-
-    fn state(&self) -> f64 {
-        self.t
-    }
-
-    fn restore(&mut self, t: f64) -> Result<(), ModelError> {
-        (self.t, self.cmd) = (t, None);
-        Ok(())
-    }
+    // The command is recomputed at the restored time.
+    fmu_kit::state!(t: f64; |m: &mut Self| m.cmd = None);
 }
 
 #[cfg(test)]

@@ -27,9 +27,9 @@ pub const TICK_TOLERANCE: f64 = 1e-6;
 /// (`ModelInfo::period_parameter`), else the table's; `None` for a continuous model.
 /// (`Model::new` has checked the parameter.)
 fn period<M: Model>(values: &Values) -> Option<f64> {
-    let param = M::INFO.period_parameter.and_then(|name| {
-        M::VARIABLES.iter().find(|v| v.name() == name)
-    });
+    let param = M::INFO
+        .period_parameter
+        .and_then(|name| M::VARIABLES.iter().find(|v| v.name() == name));
     match param {
         Some(v) => Some(values.real(v.vr)),
         None => M::INFO.period(),
@@ -249,7 +249,10 @@ impl Scalar for Real {
     }
     #[inline]
     fn from_model<M: Model>(m: &M, vr: u32) -> Option<f64> {
-        m.get_real(vr)
+        match m.get(vr)? {
+            Value::Real(x) => Some(x),
+            _ => None,
+        }
     }
     #[inline]
     fn to_value(c: f64) -> Value {
@@ -270,7 +273,10 @@ impl Scalar for Integer {
     }
     #[inline]
     fn from_model<M: Model>(m: &M, vr: u32) -> Option<i32> {
-        m.get_integer(vr)
+        match m.get(vr)? {
+            Value::Integer(i) => Some(i),
+            _ => None,
+        }
     }
     #[inline]
     fn to_value(c: i32) -> Value {
@@ -291,7 +297,10 @@ impl Scalar for Boolean {
     }
     #[inline]
     fn from_model<M: Model>(m: &M, vr: u32) -> Option<sys::fmi2Boolean> {
-        m.get_boolean(vr).map(|b| b as sys::fmi2Boolean)
+        match m.get(vr)? {
+            Value::Boolean(b) => Some(b as sys::fmi2Boolean),
+            _ => None,
+        }
     }
     /// Any non-zero value is true.
     #[inline]

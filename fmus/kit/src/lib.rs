@@ -94,10 +94,10 @@ macro_rules! table {
     };
 }
 
-/// The value of output `vr` from the handle it belongs to:
-/// `fmu_kit::read!(vr; THETA_M => self.theta_m, KAPPA => self.kappa())` gives
-/// `Option<T>`, element `vr - THETA_M.vr` of the first entry that holds `vr` (row-major for a
-/// matrix, see [`Component`]); only that arm's expression is evaluated.
+/// The value of output `vr` from the handle it belongs to, for `Model::get`:
+/// `fmu_kit::read!(vr; THETA_M => self.theta_m, KAPPA => self.kappa(), VALID => self.valid)`
+/// gives `Option<Value>`, element `vr - THETA_M.vr` of the first entry that holds `vr`
+/// (row-major for a matrix, see [`Component`]); only that arm's expression is evaluated.
 #[macro_export]
 macro_rules! read {
     ($vr:expr; $($var:expr => $value:expr),+ $(,)?) => {{
@@ -129,6 +129,25 @@ pub fn check_model<M: Model>(model_identifier: &str) -> Result<(), String> {
 /// modelDescription.xml of `M` exported as `model_identifier` (what `export_fmi2!` packages).
 pub fn model_description<M: Model>(model_identifier: &str) -> Result<String, String> {
     xml::model_description(model_identifier, &M::INFO, M::VARIABLES)
+}
+
+/// The state of a model that is some of its own fields (types that [`Persist`]), inside
+/// `impl Model`: `fmu_kit::state!(y: f64, steps: i64);` writes `type State`, `state` and
+/// `restore`; `fmu_kit::state!(sample: u64; |m| m.draw());` also runs the closure after a
+/// restore (to recompute what follows from the fields).
+#[macro_export]
+macro_rules! state {
+    ($($($field:ident).+ : $ty:ty),* $(; $after:expr)?) => {
+        type State = ($($ty,)*);
+        fn state(&self) -> Self::State {
+            ($(::std::clone::Clone::clone(&self.$($field).+),)*)
+        }
+        fn restore(&mut self, state: Self::State) -> ::std::result::Result<(), $crate::ModelError> {
+            ($(self.$($field).+,)*) = state;
+            $(($after)(self);)?
+            Ok(())
+        }
+    };
 }
 
 /// Export `$model` (a type implementing [`Model`]) as an FMI 2.0 Co-Simulation FMU whose

@@ -216,7 +216,11 @@ pub trait Model: Clone + Send + Sized + 'static {
     }
 
     /// Advance from `t` to `t + h` with the inputs in `values` (held over the step).
-    fn step(&mut self, values: &Values, t: f64, h: f64) -> Result<(), ModelError>;
+    /// Models without state of their own (outputs from the inputs only) leave the default.
+    fn step(&mut self, values: &Values, t: f64, h: f64) -> Result<(), ModelError> {
+        let _ = (values, t, h);
+        Ok(())
+    }
 
     /// Compute the outputs from the state and the current inputs (direct feedthrough).
     /// Models whose outputs are pure state leave the default.
@@ -232,21 +236,10 @@ pub trait Model: Clone + Send + Sized + 'static {
         Ok(())
     }
 
-    /// Value of a Real output, local or calculated parameter (`None`: the model does not know
-    /// `vr`, which the kit reports as an error naming the variable).
-    fn get_real(&self, vr: u32) -> Option<f64> {
-        let _ = vr;
-        None
-    }
-
-    /// Value of an Integer output, local or calculated parameter.
-    fn get_integer(&self, vr: u32) -> Option<i32> {
-        let _ = vr;
-        None
-    }
-
-    /// Value of a Boolean output, local or calculated parameter.
-    fn get_boolean(&self, vr: u32) -> Option<bool> {
+    /// Value of output, local or calculated parameter `vr`, usually by [`crate::read!`]
+    /// (`None`: the model does not know `vr`, which the kit reports as an error naming the
+    /// variable; the kit asks only for variables of the table, and checks the type).
+    fn get(&self, vr: u32) -> Option<Value> {
         let _ = vr;
         None
     }

@@ -4,6 +4,7 @@
 //! and the items. Every read fails cleanly on truncated or corrupt input.
 
 use crate::model::{ModelError, StateReader, StateWriter};
+use crate::table::Value;
 use nalgebra::{Const, SMatrix};
 use std::collections::VecDeque;
 
@@ -162,40 +163,40 @@ persist_tuple!(A B C D E F G H);
 /// Element k of an output value, for [`crate::read!`]: a scalar (k = 0), an array, an
 /// nalgebra vector or matrix (row-major, as the table names `R[i,j]`), or an `Option` of one
 /// (`None`: the value is not available).
-pub trait Component<T> {
+pub trait Component {
     /// Element `k`, row-major.
-    fn component(&self, k: usize) -> Option<T>;
+    fn component(&self, k: usize) -> Option<Value>;
 }
 
 macro_rules! scalar_component {
-    ($($t:ty)*) => {$(
-        impl Component<$t> for $t {
+    ($($t:ty => $v:ident),*) => {$(
+        impl Component for $t {
             #[inline]
-            fn component(&self, k: usize) -> Option<$t> {
-                (k == 0).then_some(*self)
+            fn component(&self, k: usize) -> Option<Value> {
+                (k == 0).then_some(Value::$v(*self))
             }
         }
     )*};
 }
-scalar_component!(f64 i32 bool);
+scalar_component!(f64 => Real, i32 => Integer, bool => Boolean);
 
-impl<T: Copy, const N: usize> Component<T> for [T; N] {
+impl<T: Component, const N: usize> Component for [T; N] {
     #[inline]
-    fn component(&self, k: usize) -> Option<T> {
-        self.get(k).copied()
+    fn component(&self, k: usize) -> Option<Value> {
+        self.get(k)?.component(0)
     }
 }
 
-impl<const R: usize, const C: usize> Component<f64> for SMatrix<f64, R, C> {
+impl<const R: usize, const C: usize> Component for SMatrix<f64, R, C> {
     #[inline]
-    fn component(&self, k: usize) -> Option<f64> {
-        (k < R * C).then(|| self[(k / C, k % C)])
+    fn component(&self, k: usize) -> Option<Value> {
+        (k < R * C).then(|| Value::Real(self[(k / C, k % C)]))
     }
 }
 
-impl<T, X: Component<T>> Component<T> for Option<X> {
+impl<X: Component> Component for Option<X> {
     #[inline]
-    fn component(&self, k: usize) -> Option<T> {
+    fn component(&self, k: usize) -> Option<Value> {
         self.as_ref()?.component(k)
     }
 }

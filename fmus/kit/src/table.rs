@@ -321,7 +321,9 @@ impl Variable {
         let mut e = *self;
         e.vr = self.vr + k;
         e.element = k;
-        if let Some(starts) = self.starts {
+        if let Some(starts) = self.starts
+            && (k as usize) < starts.len()
+        {
             e.start = Some(Value::Real(starts[k as usize]));
         }
         e
@@ -374,6 +376,14 @@ impl Variable {
     pub fn is_settable(&self) -> bool {
         matches!(self.causality, Causality::Parameter | Causality::Input)
     }
+}
+
+/// The scalars of `entries`, arrays expanded (at run time; tables use [`crate::variables!`]).
+pub fn expand_all(entries: &[Variable]) -> Vec<Variable> {
+    entries
+        .iter()
+        .flat_map(|v| (0..v.len()).map(|k| v.at(k)))
+        .collect()
 }
 
 /// The number of scalars in the entries of `parts` (for [`crate::variables!`]).
@@ -770,6 +780,105 @@ mod tests {
         }
         for bad in ["", "1x", "x[", "x[a]", "a..b", "x y", "x[]"] {
             assert!(!is_structured_name(bad), "{bad}");
+        }
+    }
+
+    const THETA: Variable = Variable::real("theta", 4)
+        .vector(3)
+        .input()
+        .starts(&[0.5, 0.0, -0.5])
+        .desc("Joint angle {i}, axis {x}");
+    const R: Variable = Variable::real("R", 10).matrix(2, 3).input().start(0.0);
+    const THETA_M: Variable = Variable::real("theta_m", 20)
+        .vector(3)
+        .sampled()
+        .depends_elementwise(&THETA)
+        .descs(&["first", "second", "third"]);
+    const E: Variable = Variable::real("e", 30).output().depends_on(&[THETA, R]);
+    const ARRAYS: &[Variable] = crate::variables![&[THETA, R], &[THETA_M, E]];
+
+    #[test]
+    fn arrays_expand_to_consecutive_scalars_with_todays_names() {
+        let names: Vec<String> = ARRAYS.iter().map(Variable::name).collect();
+        assert_eq!(
+            names,
+            [
+                "theta[1]",
+                "theta[2]",
+                "theta[3]",
+                "R[1,1]",
+                "R[1,2]",
+                "R[1,3]",
+                "R[2,1]",
+                "R[2,2]",
+                "R[2,3]",
+                "theta_m[1]",
+                "theta_m[2]",
+                "theta_m[3]",
+                "e"
+            ]
+        );
+        let vrs: Vec<u32> = ARRAYS.iter().map(|v| v.vr).collect();
+        assert_eq!(vrs, [4, 5, 6, 10, 11, 12, 13, 14, 15, 20, 21, 22, 30]);
+        assert!(ARRAYS[..12].iter().all(|v| v.shape != Shape::Scalar));
+        assert_eq!(
+            (ARRAYS[5].shape, ARRAYS[5].element),
+            (Shape::Matrix(2, 3), 2)
+        );
+        let starts: Vec<_> = ARRAYS[..3].iter().map(|v| v.start).collect();
+        assert_eq!(starts, [0.5, 0.0, -0.5].map(|x| Some(Value::Real(x))));
+        assert_eq!(ARRAYS[1].description(), "Joint angle 2, axis y");
+        assert_eq!(ARRAYS[11].description(), "third");
+        assert_eq!(ARRAYS[10].dependency_vrs(), Some(vec![5]));
+        assert_eq!(
+            ARRAYS[12].dependency_vrs(),
+            Some(vec![4, 5, 6, 10, 11, 12, 13, 14, 15])
+        );
+        assert_eq!(
+            (R.index_of(12), R.index_of(16), R.index_of(9)),
+            (Some(2), None, None)
+        );
+        assert_eq!(validate(&ModelInfo::continuous("m", ""), ARRAYS), Ok(()));
+    }
+
+    #[test]
+    fn read_picks_the_element_of_the_handle_row_major() {
+        let r = nalgebra::Matrix2x3::new(1.0, 2.0, 3.0, 4.0, 5.0, 6.0);
+        let get = |vr| crate::read!(vr; THETA_M => [7.0, 8.0, 9.0], R => r, E => true);
+        assert_eq!(get(21), Some(Value::Real(8.0)));
+        assert_eq!(get(13), Some(Value::Real(4.0)));
+        assert_eq!(get(30), Some(Value::Boolean(true)));
+        assert_eq!(get(31), None);
+        let none: Option<f64> = None;
+        assert_eq!(crate::read!(30; E => none), None);
+    }
+
+    #[test]
+    fn rejects_bad_arrays() {
+        const SHORT: Variable = Variable::real("s", 40).vector(2).input().start(0.0);
+        const ODD: Variable = Variable::real("o", 50)
+            .vector(3)
+            .sampled()
+            .depends_elementwise(&SHORT);
+        const FEW: Variable = Variable::real("f", 60)
+            .vector(3)
+            .input()
+            .starts(&[1.0, 2.0]);
+        const DESCS: Variable = Variable::real("d", 70)
+            .vector(2)
+            .input()
+            .start(0.0)
+            .descs(&["a"]);
+        let info = ModelInfo::continuous("m", "");
+        for (vars, want) in [
+            (&[SHORT, ODD][..], "another length"),
+            (&[FEW], "one start value per element"),
+            (&[DESCS], "one description per element"),
+            (&[THETA_M], "not an input"),
+        ] {
+            let vars = crate::table::expand_all(vars);
+            let e = validate(&info, &vars).unwrap_err();
+            assert!(e.contains(want), "{e} should contain {want}");
         }
     }
 

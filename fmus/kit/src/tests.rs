@@ -98,30 +98,19 @@ impl Model for Toy {
         Ok(())
     }
 
-    fn get_real(&self, vr: u32) -> Option<f64> {
-        match vr {
-            Y => Some(self.y),
-            X => Some(self.x),
-            CP => Some(42.0),
-            R12 => Some(0.5),
-            _ => None,
-        }
-    }
-    fn get_integer(&self, vr: u32) -> Option<i32> {
-        (vr == COUNT).then_some(self.count)
-    }
-    fn get_boolean(&self, vr: u32) -> Option<bool> {
-        (vr == VALID).then_some(self.valid)
+    fn get(&self, vr: u32) -> Option<Value> {
+        Some(match vr {
+            Y => Value::Real(self.y),
+            X => Value::Real(self.x),
+            CP => Value::Real(42.0),
+            R12 => Value::Real(0.5),
+            COUNT => Value::Integer(self.count),
+            VALID => Value::Boolean(self.valid),
+            _ => return None,
+        })
     }
 
-    type State = (f64, i32);
-    fn state(&self) -> (f64, i32) {
-        (self.x, self.count)
-    }
-    fn restore(&mut self, (x, count): (f64, i32)) -> Result<(), ModelError> {
-        (self.x, self.count) = (x, count);
-        Ok(())
-    }
+    state!(x: f64, count: i32);
 }
 
 export_fmi2!(Toy);
@@ -176,13 +165,13 @@ impl Model for Tick {
         self.y = v.real(TICK_U) + self.z;
         Ok(())
     }
-    fn get_real(&self, vr: u32) -> Option<f64> {
-        match vr {
-            TICK_Z => Some(self.z),
-            TICK_Y => Some(self.y),
-            TICK_LAST_T => Some(self.last_t),
-            _ => None,
-        }
+    fn get(&self, vr: u32) -> Option<Value> {
+        Some(Value::Real(match vr {
+            TICK_Z => self.z,
+            TICK_Y => self.y,
+            TICK_LAST_T => self.last_t,
+            _ => return None,
+        }))
     }
     type State = [f64; 3];
     fn state(&self) -> [f64; 3] {

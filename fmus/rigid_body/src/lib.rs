@@ -11,7 +11,7 @@
 //! Initial state: R(t0) = exp(r0^), ω(t0) = omega0. Output: E = ½ωᵀIω + k_s tr(1 − R).
 //! Defaults: the paddle of physics.md §4.1, I = diag(1.125, 1.125, 2.25)·1e-4 kg.m2, no spring.
 
-use fmu_kit::{Model, ModelError, ModelInfo, Unit, Values, Variable, export_fmi2, read};
+use fmu_kit::{Model, ModelError, ModelInfo, Unit, Value, Values, Variable, export_fmi2, read};
 use models::rigid_body::{BodyState, Inertia, Integrator, RigidBody, StepConfig};
 use models::so3::exp;
 use nalgebra::{Matrix3, Vector3};
@@ -23,8 +23,7 @@ fmu_kit::table! { TABLE {
     R0 = real("r0", 4).vector(3).parameter().start(0.0).unit("rad").desc("Initial attitude R(t0) = exp(r0^)");
     OMEGA0 = real("omega0", 7).vector(3).parameter().start(0.0).unit("rad/s").desc("Initial body angular velocity");
     INTEGRATOR = integer("integrator", 10).parameter().start_int(0).desc("0 = RKMK4, 1 = Lie-Euler");
-    REORTHONORMALIZE = boolean("reorthonormalize", 11).parameter().start_bool(true)
-        .desc("One Björck step after each internal step");
+    REORTHONORMALIZE = boolean("reorthonormalize", 11).parameter().start_bool(true).desc("One Björck step after each internal step");
     MAX_STEP = real("max_step", 12).parameter().start(1e-3).unit("s").desc("Largest internal step (> 0)");
     TAU = real("tau", 20).vector(3).input().start(0.0).unit("N.m").desc("Applied torque, body frame");
     R = real("R", 30).matrix(3, 3).output().no_feedthrough().unit("1").desc("Attitude R (body to world), row-major");
@@ -99,7 +98,7 @@ impl Model for RigidBodyFmu {
         Ok(())
     }
 
-    fn get_real(&self, vr: u32) -> Option<f64> {
+    fn get(&self, vr: u32) -> Option<Value> {
         let x = &self.state;
         read!(vr; R => x.attitude, OMEGA => x.angular_velocity, ENERGY => self.body.energy(x))
     }

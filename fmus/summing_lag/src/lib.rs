@@ -9,7 +9,7 @@
 //! y' = (S - y) / T_c with S = u[1] + ... + u[10], discretised exactly for S held over
 //! [t, t + h]: y(t + h) = S + (y(t) - S) exp(-h / T_c).
 
-use fmu_kit::{Model, ModelError, ModelInfo, Values, Variable, export_fmi2, read};
+use fmu_kit::{Model, ModelError, ModelInfo, Value, Values, Variable, export_fmi2, read};
 
 fmu_kit::table! { TABLE {
     T_C = real("T_c", 0).parameter().start(1.0).unit("s").desc("Time constant (> 0)");
@@ -35,8 +35,6 @@ impl Model for SummingLag {
 
     const VARIABLES: &'static [Variable] = fmu_kit::variables![TABLE];
 
-    type State = f64;
-
     fn new(p: &Values) -> Result<Self, ModelError> {
         let t_c = p.real(T_C);
         if !(t_c > 0.0 && t_c.is_finite()) {
@@ -53,18 +51,11 @@ impl Model for SummingLag {
         Ok(())
     }
 
-    fn get_real(&self, vr: u32) -> Option<f64> {
+    fn get(&self, vr: u32) -> Option<Value> {
         read!(vr; Y => self.y)
     }
 
-    fn state(&self) -> f64 {
-        self.y
-    }
-
-    fn restore(&mut self, y: f64) -> Result<(), ModelError> {
-        self.y = y;
-        Ok(())
-    }
+    fmu_kit::state!(y: f64);
 }
 
 export_fmi2!(SummingLag);

@@ -19,7 +19,7 @@
 //! T = p/q, rounded once as the master's rational clock is; n·T when T has no such fraction).
 //! Errors: v_max, a_lim or j_lim ≤ 0, period ≤ 0.
 
-use fmu_kit::{Model, ModelError, ModelInfo, Values, Variable, export_fmi2, read};
+use fmu_kit::{Model, ModelError, ModelInfo, Value, Values, Variable, export_fmi2, read};
 use fmu_support::TickClock;
 use models::planner::{Limits, Planned, RefState, SaturationMode, Segment, T_VISUAL, plan_segment};
 use nalgebra::Vector3;
@@ -30,8 +30,7 @@ const DEN: u64 = 120;
 
 fmu_kit::table! { TABLE {
     V_MAX = real("v_max", 0).parameter().start(4.0).unit("m/s").desc("Velocity limit per axis MVS (> 0)");
-    A_LIM = real("a_lim", 1).parameter().start(20.0).unit("m/s2")
-        .desc("Acceleration limit per axis MAS (> 0)");
+    A_LIM = real("a_lim", 1).parameter().start(20.0).unit("m/s2").desc("Acceleration limit per axis MAS (> 0)");
     J_LIM = real("j_lim", 2).parameter().start(8000.0).unit("m/s3").desc("Jerk limit per axis MJS (> 0)");
     ISOTROPIC = boolean("isotropic", 3).parameter().start_bool(false)
         .desc("Scale the three a_m by one factor (keeps the direction) instead of Fig. 8 per axis");
@@ -44,12 +43,9 @@ fmu_kit::table! { TABLE {
     T0 = real("t0", 10).sampled().depends_on(&[P_F, P_MEAS]).unit("s").desc("Start time of the segment started now");
     DURATION = real("duration", 11).sampled().depends_on(&[P_F, P_MEAS]).unit("s").desc("Segment duration T");
     P_I = real("p_i", 12).vector(3).sampled().depends_on(&[P_F, P_MEAS]).unit("m").desc("Segment initial position {x}");
-    V_I = real("v_i", 15).vector(3).sampled().depends_on(&[P_F, P_MEAS]).unit("m/s")
-        .desc("Segment initial velocity {x}");
-    A_M = real("a_m", 18).vector(3).sampled().depends_on(&[P_F, P_MEAS]).unit("m/s2")
-        .desc("Segment peak acceleration {x}");
-    SATURATED = boolean("saturated", 21).output().depends_on(&[P_F, P_MEAS])
-        .desc("Some axis was clamped: p_f is not reached this period");
+    V_I = real("v_i", 15).vector(3).sampled().depends_on(&[P_F, P_MEAS]).unit("m/s").desc("Segment initial velocity {x}");
+    A_M = real("a_m", 18).vector(3).sampled().depends_on(&[P_F, P_MEAS]).unit("m/s2").desc("Segment peak acceleration {x}");
+    SATURATED = boolean("saturated", 21).output().depends_on(&[P_F, P_MEAS]).desc("Some axis was clamped: p_f is not reached this period");
     P_REF = real("p_ref", 22).vector(3).sampled().depends_on(&[P_MEAS]).unit("m")
         .descs(&["Reference position x now (previous segment)", "Reference position y now", "Reference position z now"]);
     V_REF = real("v_ref", 25).vector(3).sampled().depends_on(&[P_MEAS]).unit("m/s")
@@ -143,7 +139,7 @@ impl Model for TrajectoryPlanner {
         Ok(())
     }
 
-    fn get_real(&self, vr: u32) -> Option<f64> {
+    fn get(&self, vr: u32) -> Option<Value> {
         let (r, planned) = self.out.as_ref()?;
         let s = &planned.segment;
         read!(vr;
@@ -152,14 +148,10 @@ impl Model for TrajectoryPlanner {
             P_I => s.p_i,
             V_I => s.v_i,
             A_M => s.a_m,
+            SATURATED => planned.any_saturated(),
             P_REF => r.p,
             V_REF => r.v,
         )
-    }
-
-    fn get_boolean(&self, vr: u32) -> Option<bool> {
-        let (_, planned) = self.out.as_ref()?;
-        read!(vr; SATURATED => planned.any_saturated())
     }
 
     fn state(&self) -> Self::State {

@@ -28,9 +28,9 @@
 //! importer sees that reads right after fmi2DoStep) stay those of the last tick computed.
 //! FMU state (bounded, no history): the start time, the tick count, the controller's
 //! `models::visual_control::VcState` (target p*, estimator, the at most 16 poses of the pose
-//! buffer, physics.md §6.2–§6.4) and the last outputs; at most 835 bytes for any run length.
+//! buffer, physics.md §6.2–§6.4) and the outputs shown; at most 728 bytes for any run length.
 
-use fmu_kit::{Model, ModelError, ModelInfo, Values, Variable, export_fmi2, read};
+use fmu_kit::{Model, ModelError, ModelInfo, Value, Values, Variable, export_fmi2, read};
 use fmu_support::{TickClock, camera, invalid as bad, robot, variable_name};
 use models::camera::{CameraError, CameraParams, Frame, Measurement};
 use models::delta::{Delta, DeltaParams};
@@ -54,23 +54,18 @@ fmu_kit::table! { SETTINGS {
         .descs(&["Relative target velocity ^C v* x (law 1)", "Relative target velocity ^C v* y", "Relative target velocity ^C v* z"]);
     N_MIN = integer("n_min", 21).parameter().start_int(1).desc("Smallest n of lambda = 1/(nT) (>= 1)");
     N_MAX = integer("n_max", 22).parameter().start_int(30).desc("Largest n (>= n_min)");
-    V_MAX = real("v_max", 23).parameter().start(4.0).unit("m/s")
-        .desc("Velocity limit per axis for the n choice (> 0)");
-    QDOT_MAX = real("qdot_max", 24).parameter().start(25.0).unit("rad/s")
-        .desc("Joint speed limit for the n choice (> 0)");
+    V_MAX = real("v_max", 23).parameter().start(4.0).unit("m/s").desc("Velocity limit per axis for the n choice (> 0)");
+    QDOT_MAX = real("qdot_max", 24).parameter().start(25.0).unit("rad/s").desc("Joint speed limit for the n choice (> 0)");
     LATENCY = integer("latency", 25).parameter().start_int(2).desc("Camera latency r in frames (1..=15)");
-    ESTIMATOR = integer("estimator", 26).parameter().start_int(0)
-        .desc("Ball velocity: 0 first difference, 1 alpha-beta filter");
+    ESTIMATOR = integer("estimator", 26).parameter().start_int(0).desc("Ball velocity: 0 first difference, 1 alpha-beta filter");
     ALPHA = real("alpha", 27).parameter().start(0.5).unit("1").desc("Alpha-beta position gain, (0, 1]");
     BETA = real("beta", 28).parameter().start(0.1).unit("1").desc("Alpha-beta velocity gain, (0, 2)");
-    INTERFACE = integer("interface", 29).parameter().start_int(0)
-        .desc("p_f: 0 p_ref + (T/2)(v_ref + u) (§6.5), 1 p_ref + T u");
+    INTERFACE = integer("interface", 29).parameter().start_int(0).desc("p_f: 0 p_ref + (T/2)(v_ref + u) (§6.5), 1 p_ref + T u");
 }}
 fmu_kit::table! { PORTS {
     WORKSPACE = boolean("workspace", 39).parameter().start_bool(true)
         .desc("Hold when p_f leaves the workspace cylinder (else reachability only)");
-    WS_RADIUS = real("workspace_radius", 40).parameter().start(0.30).unit("m")
-        .desc("Workspace cylinder radius (physics.md §2.1)");
+    WS_RADIUS = real("workspace_radius", 40).parameter().start(0.30).unit("m").desc("Workspace cylinder radius (physics.md §2.1)");
     WS_Z_MIN = real("workspace_z_min", 41).parameter().start(-0.95).unit("m").desc("Workspace lowest z");
     WS_Z_MAX = real("workspace_z_max", 42).parameter().start(-0.55).unit("m").desc("Workspace highest z");
     PERIOD = real("period", 69).parameter().start(1.0 / 120.0).unit("s")
@@ -82,13 +77,10 @@ fmu_kit::table! { PORTS {
     T_CAPTURE = real("t_capture", 47).input().start(0.0).unit("s").desc("Capture time of the released frame");
     THETA = real("theta", 48).vector(3).input().start(THETA_HOME).unit("rad")
         .descs(&["Joint angle 1 at t_k (start: IK of home)", "Joint angle 2 at t_k", "Joint angle 3 at t_k"]);
-    P_REF = real("p_ref", 51).vector(3).input().starts(&[0.0, 0.0, -0.75]).unit("m")
-        .desc("Planner reference position {x} at t_k");
-    V_REF = real("v_ref", 54).vector(3).input().start(0.0).unit("m/s")
-        .desc("Planner reference velocity {x} at t_k");
+    P_REF = real("p_ref", 51).vector(3).input().starts(&[0.0, 0.0, -0.75]).unit("m").desc("Planner reference position {x} at t_k");
+    V_REF = real("v_ref", 54).vector(3).input().start(0.0).unit("m/s").desc("Planner reference velocity {x} at t_k");
     P_F = real("p_f", 57).vector(3).sampled().depends_on(ALL).unit("m").desc("Planner target {x}");
-    U_CMD = real("u_cmd", 60).vector(3).sampled().depends_on(ALL).unit("m/s")
-        .desc("Camera velocity command {x}");
+    U_CMD = real("u_cmd", 60).vector(3).sampled().depends_on(ALL).unit("m/s").desc("Camera velocity command {x}");
     N = integer("n", 63).output().depends_on(MEAS).desc("n of lambda = 1/(nT) (0 without an estimate)");
     STATUS = integer("status", 64).output().depends_on(ALL)
         .desc("0 waiting, 1 tracking, 2 scaled, 10-14 hold (no estimate, workspace, unreachable, singular, ill-conditioned)");
@@ -295,19 +287,16 @@ impl Model for VisualControllerFmu {
         Ok(())
     }
 
-    fn get_real(&self, vr: u32) -> Option<f64> {
-        let Shown(p_f, u, e_hat, ..) = self.out?;
-        read!(vr; P_F => p_f, U_CMD => u, E_HAT => e_hat)
-    }
-
-    fn get_integer(&self, vr: u32) -> Option<i32> {
-        let Shown(.., n, status) = self.out?;
-        read!(vr; N => i32::try_from(n).ok(), STATUS => status.code())
-    }
-
-    fn get_boolean(&self, vr: u32) -> Option<bool> {
-        let status = self.out?.4;
-        read!(vr; HOLD => matches!(status, VcStatus::Hold(_)))
+    fn get(&self, vr: u32) -> Option<Value> {
+        let Shown(p_f, u, e_hat, n, status) = self.out?;
+        read!(vr;
+            P_F => p_f,
+            U_CMD => u,
+            N => i32::try_from(n).ok(),
+            STATUS => status.code(),
+            E_HAT => e_hat,
+            HOLD => matches!(status, VcStatus::Hold(_)),
+        )
     }
 
     fn state(&self) -> Self::State {
