@@ -17,8 +17,7 @@ fn check<M: Model>(id: &str, failures: &mut Vec<String>) {
         std::fs::write(&file, &got).expect("write the golden model description");
         return;
     }
-    let want = std::fs::read_to_string(&file)
-        .unwrap_or_else(|e| panic!("{}: {e}", file.display()));
+    let want = std::fs::read_to_string(&file).unwrap_or_else(|e| panic!("{}: {e}", file.display()));
     if got != want {
         let line = got
             .lines()

@@ -166,7 +166,7 @@ mod tests {
         let v = Values::from_starts(DeltaRobot::VARIABLES);
         let d = models::delta::DeltaParams::default();
         assert_eq!(robot::with_thresholds(robot::params(&v, 0), &v, EPS_S), d);
-        assert_eq!(v.vector(P0), d.home);
+        assert_eq!(v.vector::<3>(P0), d.home);
         let stops = JointStops::default();
         assert_eq!(
             [v.real(THETA_MIN), v.real(THETA_MAX)],

@@ -146,8 +146,8 @@ mod tests {
         assert_eq!(m.delta.params(), &models::delta::DeltaParams::default());
         assert_eq!(m.ctrl.gains(), &JointGains::default());
         let home = m.delta.ik(&m.delta.params().home).expect("home");
-        assert_eq!(home, v.vector(THETA_M));
-        assert_eq!(m.delta.params().home, v.vector(P_I));
+        assert_eq!(home, v.vector::<3>(THETA_M));
+        assert_eq!(m.delta.params().home, v.vector::<3>(P_I));
     }
 }
 

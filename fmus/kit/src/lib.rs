@@ -137,6 +137,13 @@ pub fn model_description<M: Model>(model_identifier: &str) -> Result<String, Str
 /// restore (to recompute what follows from the fields).
 #[macro_export]
 macro_rules! state {
+    () => {
+        type State = ();
+        fn state(&self) {}
+        fn restore(&mut self, (): ()) -> ::std::result::Result<(), $crate::ModelError> {
+            Ok(())
+        }
+    };
     ($($($field:ident).+ : $ty:ty),* $(; $after:expr)?) => {
         type State = ($($ty,)*);
         fn state(&self) -> Self::State {

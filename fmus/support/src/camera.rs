@@ -33,7 +33,8 @@ pub const fn variables(base: u32) -> [Variable; 7] {
 /// The camera of the block at `base` ([`variables`]); latency, noise and ^W R_C are the
 /// defaults (set them with `CameraParams { latency, ..params(v, base) }`).
 pub fn params(v: &Values, base: u32) -> CameraParams {
-    let [focal, cx, cy, width, height, ball_radius] = v.reals(std::array::from_fn(|k| base + k as u32));
+    let [focal, cx, cy, width, height, ball_radius] =
+        v.reals(std::array::from_fn(|k| base + k as u32));
     CameraParams {
         p_ec: Vector3::from(v.reals(variables(base)[6])),
         focal,
