@@ -255,7 +255,7 @@ impl Model for AttitudeController {
         Ok(())
     }
 
-    fn outputs(&mut self, p: &Values) -> Result<(), ModelError> {
+    fn outputs(&mut self, p: &Values, _: f64) -> Result<(), ModelError> {
         let (r_m, _, out) = self.control(p)?;
         self.e_r = attitude_error(&r_m, &self.estimate().attitude);
         self.out = Some(out);

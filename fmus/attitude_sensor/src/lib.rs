@@ -104,7 +104,7 @@ impl Model for AttitudeSensor {
         Ok(())
     }
 
-    fn outputs(&mut self, p: &Values) -> Result<(), ModelError> {
+    fn outputs(&mut self, p: &Values, _: f64) -> Result<(), ModelError> {
         let r = Matrix3::from_row_slice(&p.reals::<9>(R));
         check_rotation("input R", &r).map_err(|e| e.to_string())?;
         self.r_m = if self.sigma.is_some() {

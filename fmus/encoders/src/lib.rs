@@ -60,7 +60,7 @@ impl Model for Encoders {
         })
     }
 
-    fn outputs(&mut self, v: &Values) -> Result<(), ModelError> {
+    fn outputs(&mut self, v: &Values, _: f64) -> Result<(), ModelError> {
         let q = self.quantum;
         self.theta_m = v
             .reals(THETA)

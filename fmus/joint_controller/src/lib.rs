@@ -98,7 +98,7 @@ impl Model for JointControl {
         Ok(())
     }
 
-    fn outputs(&mut self, v: &Values) -> Result<(), ModelError> {
+    fn outputs(&mut self, v: &Values, _: f64) -> Result<(), ModelError> {
         let duration = v.real(DURATION);
         if duration <= 0.0 {
             return Err(ModelError::new(format!(

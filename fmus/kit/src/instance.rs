@@ -415,10 +415,11 @@ impl<M: Model> Instance<M> {
             }
             self.build_model(func).map_err(|e| (e, false))?;
         }
+        let now = self.ticks.map_or(self.time, |k| k.clock.time(k.next));
         if self.outputs_dirty
             && let Some(m) = self.model.as_mut()
         {
-            m.outputs(&self.values)
+            m.outputs(&self.values, now)
                 .map_err(|e| (format!("{func}: {e}"), true))?;
             self.outputs_dirty = false;
         }
@@ -721,7 +722,7 @@ impl<M: Model> Instance<M> {
             if !ticks.due(k + 1, t) {
                 // What a master reads until the next tick: the outputs of this sample, as read
                 // before its update (a zero-order hold of tick k).
-                model.outputs(&self.values)?;
+                model.outputs(&self.values, ticks.clock.time(k))?;
                 last = Some(model.clone());
             }
             let t_k = if ticks.at(k, t) {

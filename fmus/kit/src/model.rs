@@ -222,10 +222,12 @@ pub trait Model: Clone + Send + Sized + 'static {
         Ok(())
     }
 
-    /// Compute the outputs from the state and the current inputs (direct feedthrough).
+    /// Compute the outputs from the state and the current inputs (direct feedthrough) at the
+    /// current point `t`: for a periodic model the time of its next tick, t_start + k T
+    /// exactly ([`crate::TickClock`], the kit counts the ticks), else the FMU's time.
     /// Models whose outputs are pure state leave the default.
-    fn outputs(&mut self, values: &Values) -> Result<(), ModelError> {
-        let _ = values;
+    fn outputs(&mut self, values: &Values, t: f64) -> Result<(), ModelError> {
+        let _ = (values, t);
         Ok(())
     }
 

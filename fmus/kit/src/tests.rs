@@ -85,7 +85,7 @@ impl Model for Toy {
         Ok(())
     }
 
-    fn outputs(&mut self, v: &Values) -> Result<(), ModelError> {
+    fn outputs(&mut self, v: &Values, _: f64) -> Result<(), ModelError> {
         self.y = v.real(GAIN) * v.real(U) + self.x;
         self.valid = v.integer(MODE) != 2;
         Ok(())
@@ -161,7 +161,7 @@ impl Model for Tick {
         self.last_t = t;
         Ok(())
     }
-    fn outputs(&mut self, v: &Values) -> Result<(), ModelError> {
+    fn outputs(&mut self, v: &Values, _: f64) -> Result<(), ModelError> {
         self.y = v.real(TICK_U) + self.z;
         Ok(())
     }

@@ -15,12 +15,11 @@
 //! factor when `isotropic`), `saturated` = some axis clamped (`models::planner::plan_segment`,
 //! as `Planner::update` in `models::closed_loop`). Update: the new segment is in force.
 //! Time: the segment planned in fmi2DoStep starts at the master's communication point t_k; the
-//! point an output read belongs to is tick n of `fmu_support::TickClock` (t_start + (n p)/q with
+//! point an output read belongs to is tick n of the kit's `fmu_kit::TickClock` (t_start + (n p)/q with
 //! T = p/q, rounded once as the master's rational clock is; n·T when T has no such fraction).
 //! Errors: v_max, a_lim or j_lim ≤ 0, period ≤ 0.
 
 use fmu_kit::{Model, ModelError, ModelInfo, Value, Values, Variable, export_fmi2, read};
-use fmu_support::TickClock;
 use models::planner::{Limits, Planned, RefState, SaturationMode, Segment, T_VISUAL, plan_segment};
 use nalgebra::Vector3;
 
@@ -57,9 +56,8 @@ fmu_kit::table! { TABLE {
 pub struct TrajectoryPlanner {
     limits: Limits,
     mode: SaturationMode,
-    /// The period T and the time of step n.
-    clock: TickClock,
-    steps: u64,
+    /// The period T (s).
+    period: f64,
     /// The segment in force; `None` before the first step (then: at rest at P_meas).
     segment: Option<Segment>,
     out: Option<(RefState, Planned)>,
@@ -68,7 +66,7 @@ pub struct TrajectoryPlanner {
 impl TrajectoryPlanner {
     /// The reference at t from the segment in force, and the segment planned at t (§5).
     fn plan(&self, v: &Values, t: f64) -> Result<(RefState, Planned), ModelError> {
-        let period = self.clock.period();
+        let period = self.period;
         let rest = || Segment::rest(t, period, v.vector(P_MEAS));
         let r = self.segment.unwrap_or_else(rest).eval(t);
         let p_f = v.vector(P_F);
@@ -90,12 +88,8 @@ impl Model for TrajectoryPlanner {
 
     const VARIABLES: &'static [Variable] = fmu_kit::variables![TABLE];
 
-    /// The start time, the steps so far and the segment in force (t0, T, p_i, v_i, a_m).
-    type State = (
-        f64,
-        u64,
-        Option<(f64, f64, Vector3<f64>, Vector3<f64>, Vector3<f64>)>,
-    );
+    /// The segment in force (t0, T, p_i, v_i, a_m).
+    type State = Option<(f64, f64, Vector3<f64>, Vector3<f64>, Vector3<f64>)>;
 
     fn new(v: &Values) -> Result<Self, ModelError> {
         let limits = Limits {
@@ -106,7 +100,7 @@ impl Model for TrajectoryPlanner {
         limits
             .validate()
             .map_err(|e| ModelError::new(e.to_string()))?;
-        let clock = TickClock::new(fmu_support::period(v, PERIOD)?);
+        let period = fmu_support::period(v, PERIOD)?;
         let mode = if v.boolean(ISOTROPIC) {
             SaturationMode::Isotropic
         } else {
@@ -115,27 +109,20 @@ impl Model for TrajectoryPlanner {
         Ok(TrajectoryPlanner {
             limits,
             mode,
-            clock,
-            steps: 0,
+            period,
             segment: None,
             out: None,
         })
     }
 
-    fn initialize(&mut self, _: &Values, t0: f64) -> Result<(), ModelError> {
-        self.clock.t_start = t0;
-        Ok(())
-    }
-
-    fn outputs(&mut self, v: &Values) -> Result<(), ModelError> {
-        // The master's time k/R of this point exactly: n p/q is rounded once, as k/R is.
-        self.out = Some(self.plan(v, self.clock.time(self.steps))?);
+    fn outputs(&mut self, v: &Values, t: f64) -> Result<(), ModelError> {
+        // t is the master's time k/R of this point exactly (the kit's tick clock).
+        self.out = Some(self.plan(v, t)?);
         Ok(())
     }
 
     fn step(&mut self, v: &Values, t: f64, _: f64) -> Result<(), ModelError> {
         self.segment = Some(self.plan(v, t)?.1.segment);
-        self.steps += 1;
         Ok(())
     }
 
@@ -158,11 +145,10 @@ impl Model for TrajectoryPlanner {
         let segment = self
             .segment
             .map(|s| (s.t0, s.duration, s.p_i, s.v_i, s.a_m));
-        (self.clock.t_start, self.steps, segment)
+        segment
     }
 
-    fn restore(&mut self, (t_start, steps, segment): Self::State) -> Result<(), ModelError> {
-        (self.clock.t_start, self.steps) = (t_start, steps);
+    fn restore(&mut self, segment: Self::State) -> Result<(), ModelError> {
         self.segment = segment.map(|(t0, duration, p_i, v_i, a_m)| Segment {
             t0,
             duration,
@@ -184,11 +170,11 @@ mod tests {
         let m = TrajectoryPlanner::new(&Values::from_starts(TrajectoryPlanner::VARIABLES))
             .expect("defaults are valid");
         let d = PlannerConfig::default();
+        assert_eq!((m.limits, m.mode, m.period), (d.limits, d.mode, d.period));
         assert_eq!(
-            (m.limits, m.mode, m.clock.period()),
-            (d.limits, d.mode, d.period)
+            fmu_kit::TickClock::new(m.period).fraction(),
+            Some((NUM, DEN))
         );
-        assert_eq!(m.clock.fraction(), Some((NUM, DEN)));
     }
 }
 

@@ -21,17 +21,17 @@
 //! status: 0 waiting, 1 tracking, 2 scaled, 10 no estimate, 11 workspace, 12 unreachable,
 //! 13 singular, 14 ill-conditioned (`VcStatus::code`). `latency` r (1..=15, the pose buffer) is the
 //! camera's; the compensation uses each frame's own age t_k − t_capture, rT in the loop.
-//! Tick k is at t_k = t_start + k T, tick k of `fmu_support::TickClock` (t_start + (k p)/q with
+//! Tick k is at t_k = t_start + k T, tick k of the kit's `fmu_kit::TickClock` (t_start + (k p)/q with
 //! T = p/q, rounded once as the master's rational clock is; k·T when T has no such fraction).
 //! Errors: period ≤ 0, and the ranges of `models::visual_control::VcConfig::validate`.
 //! Outputs read with inputs that give no tick (the frame of the previous tick again, as an
 //! importer sees that reads right after fmi2DoStep) stay those of the last tick computed.
-//! FMU state (bounded, no history): the start time, the tick count, the controller's
-//! `models::visual_control::VcState` (target p*, estimator, the at most 16 poses of the pose
-//! buffer, physics.md §6.2–§6.4) and the outputs shown; at most 728 bytes for any run length.
+//! FMU state (bounded, no history; the kit saves the start time and the tick count): the
+//! controller's `models::visual_control::VcState` (target p*, estimator, the at most 16 poses
+//! of the pose buffer, physics.md §6.2–§6.4) and the outputs shown; at most 712 bytes.
 
 use fmu_kit::{Model, ModelError, ModelInfo, Value, Values, Variable, export_fmi2, read};
-use fmu_support::{TickClock, camera, invalid as bad, robot, variable_name};
+use fmu_support::{camera, invalid as bad, robot, variable_name};
 use models::camera::{CameraError, CameraParams, Frame, Measurement};
 use models::delta::{Delta, DeltaParams};
 use models::visual_control::{
@@ -92,16 +92,12 @@ fmu_kit::table! { PORTS {
 /// θ_i = IK(home) of the default robot (physics.md §2.1), the start of the theta inputs.
 const THETA_HOME: f64 = 0.27373707754004495;
 
-/// The controller: robot model, controller state before the current point, ticks so far.
+/// The controller: robot model, controller state before the current point, what it shows.
 #[derive(Clone, Debug)]
 pub struct VisualControllerFmu {
     delta: Delta,
     vc: VisualController,
     v_star: Vector3<f64>,
-    /// The time of tick n (the current point is tick `ticks`).
-    clock: TickClock,
-    /// Visual ticks stepped since `clock.t_start`.
-    ticks: u64,
     out: Option<Shown>,
 }
 
@@ -188,11 +184,7 @@ fn settings(v: &Values) -> Result<(DeltaParams, VcConfig), ModelError> {
 
 impl VisualControllerFmu {
     /// The tick at t with the current inputs, from the state before t (physics.md §6.3–§6.5).
-    fn tick(
-        &self,
-        v: &Values,
-        t: f64,
-    ) -> Result<(VisualController, VcInput, VcOutput), ModelError> {
+    fn tick(&self, v: &Values, t: f64) -> Result<(VisualController, VcOutput), ModelError> {
         let [u, vv, d, t_capture] = v.reals([U.vr, V.vr, D.vr, T_CAPTURE.vr]);
         let measurement = Measurement {
             u,
@@ -214,7 +206,7 @@ impl VisualControllerFmu {
         };
         let mut vc = self.vc.clone();
         let out = vc.step(&self.delta, &input).map_err(vc_error)?;
-        Ok((vc, input, out))
+        Ok((vc, out))
     }
 }
 
@@ -236,11 +228,11 @@ impl Model for VisualControllerFmu {
         PORTS,
     ];
 
-    /// The start time, the ticks so far, the controller's state and the last outputs.
-    type State = (f64, u64, SavedState, Option<SavedOutput>);
+    /// The controller's state and the outputs shown.
+    type State = (SavedState, Option<SavedOutput>);
 
     fn new(v: &Values) -> Result<Self, ModelError> {
-        let clock = TickClock::new(fmu_support::period(v, PERIOD)?);
+        fmu_support::period(v, PERIOD)?;
         let (robot, config) = settings(v)?;
         let delta = robot::delta(robot)?;
         let vc = VisualController::new(config).map_err(vc_error)?;
@@ -249,26 +241,19 @@ impl Model for VisualControllerFmu {
             delta,
             vc,
             v_star,
-            clock,
-            ticks: 0,
             out: None,
         })
     }
 
-    fn initialize(&mut self, _: &Values, t0: f64) -> Result<(), ModelError> {
-        self.clock.t_start = t0;
-        Ok(())
-    }
-
-    fn outputs(&mut self, v: &Values) -> Result<(), ModelError> {
+    fn outputs(&mut self, v: &Values, t: f64) -> Result<(), ModelError> {
         // The frame the last tick consumed, again (a Jacobi master reads right after
         // fmi2DoStep, before it sets new inputs): those are still that tick's outputs.
         if self.out.is_some() && v.boolean(VALID) && self.vc.is_last_frame(v.real(T_CAPTURE)) {
             return Ok(());
         }
-        // The master's time k/R of this point exactly: n p/q is rounded once, as k/R is.
-        match self.tick(v, self.clock.time(self.ticks)) {
-            Ok((_, _, out)) => self.out = Some(Shown::of(&out)),
+        // t is the master's time k/R of this point exactly (the kit's tick clock).
+        match self.tick(v, t) {
+            Ok((_, out)) => self.out = Some(Shown::of(&out)),
             // Inputs that give no tick yet (the last frame again, read right after a step):
             // keep the last outputs; fmi2DoStep reports the error if the inputs keep it.
             Err(_) if self.out.is_some() => {}
@@ -278,12 +263,11 @@ impl Model for VisualControllerFmu {
     }
 
     fn step(&mut self, v: &Values, t: f64, _: f64) -> Result<(), ModelError> {
-        let (vc, _, out) = self.tick(v, t)?;
+        let (vc, out) = self.tick(v, t)?;
         self.vc = vc;
         // The last tick computed: what reads at t + h show until new inputs give a new tick
         // (a Jacobi master reads before it sets them; the frame is then the consumed one).
         self.out = Some(Shown::of(&out));
-        self.ticks += 1;
         Ok(())
     }
 
@@ -303,11 +287,10 @@ impl Model for VisualControllerFmu {
         let s = self.vc.state();
         let state = (s.p_star, s.last_frame, s.estimate, s.poses, s.started);
         let out = self.out.map(|o| (o.0, o.1, o.2, o.3, o.4.code()));
-        (self.clock.t_start, self.ticks, state, out)
+        (state, out)
     }
 
-    fn restore(&mut self, (t_start, ticks, state, out): Self::State) -> Result<(), ModelError> {
-        (self.clock.t_start, self.ticks) = (t_start, ticks);
+    fn restore(&mut self, (state, out): Self::State) -> Result<(), ModelError> {
         let (p_star, last_frame, estimate, poses, started) = state;
         let state = VcState {
             p_star,
