@@ -142,10 +142,7 @@ impl Model for TrajectoryPlanner {
     }
 
     fn state(&self) -> Self::State {
-        let segment = self
-            .segment
-            .map(|s| (s.t0, s.duration, s.p_i, s.v_i, s.a_m));
-        segment
+        (self.segment).map(|s| (s.t0, s.duration, s.p_i, s.v_i, s.a_m))
     }
 
     fn restore(&mut self, segment: Self::State) -> Result<(), ModelError> {
