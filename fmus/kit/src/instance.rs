@@ -23,8 +23,21 @@ pub const TIME_TOLERANCE: f64 = 1e-9;
 /// remainder step of 1e-15 s) reaches the tick instead of leaving a remainder tick.
 pub const TICK_TOLERANCE: f64 = 1e-6;
 
+/// The communication period: the value of the period parameter the table names
+/// (`ModelInfo::period_parameter`), else the table's; `None` for a continuous model.
+/// (`Model::new` has checked the parameter.)
+fn period<M: Model>(values: &Values) -> Option<f64> {
+    let param = M::INFO
+        .period_parameter
+        .and_then(|name| M::VARIABLES.iter().find(|v| v.name() == name));
+    match param {
+        Some(v) => Some(values.real(v.vr)),
+        None => M::INFO.period(),
+    }
+}
+
 const STATE_MAGIC: &[u8; 8] = b"DCFMUKIT";
-const STATE_FORMAT: u64 = 2;
+const STATE_FORMAT: u64 = 3;
 
 /// `%.17g` of C: 17 significant digits, trailing zeros removed.
 pub fn g17(x: f64) -> String {
@@ -236,7 +249,10 @@ impl Scalar for Real {
     }
     #[inline]
     fn from_model<M: Model>(m: &M, vr: u32) -> Option<f64> {
-        m.get_real(vr)
+        match m.get(vr)? {
+            Value::Real(x) => Some(x),
+            _ => None,
+        }
     }
     #[inline]
     fn to_value(c: f64) -> Value {
@@ -257,7 +273,10 @@ impl Scalar for Integer {
     }
     #[inline]
     fn from_model<M: Model>(m: &M, vr: u32) -> Option<i32> {
-        m.get_integer(vr)
+        match m.get(vr)? {
+            Value::Integer(i) => Some(i),
+            _ => None,
+        }
     }
     #[inline]
     fn to_value(c: i32) -> Value {
@@ -278,7 +297,10 @@ impl Scalar for Boolean {
     }
     #[inline]
     fn from_model<M: Model>(m: &M, vr: u32) -> Option<sys::fmi2Boolean> {
-        m.get_boolean(vr).map(|b| b as sys::fmi2Boolean)
+        match m.get(vr)? {
+            Value::Boolean(b) => Some(b as sys::fmi2Boolean),
+            _ => None,
+        }
     }
     /// Any non-zero value is true.
     #[inline]
@@ -358,7 +380,7 @@ impl<M: Model> Instance<M> {
         };
         self.fail(format!(
             "{func}: variable {} (vr {vr}) is of type {}, not {}",
-            var.name,
+            var.name(),
             type_name(var.ty),
             type_name(ty)
         ))
@@ -368,7 +390,7 @@ impl<M: Model> Instance<M> {
         let mut m = M::new(&self.values).map_err(|e| format!("{func}: {e}"))?;
         m.initialize(&self.values, self.start_time)
             .map_err(|e| format!("{func}: {e}"))?;
-        self.ticks = m.period().map(|p| {
+        self.ticks = period::<M>(&self.values).map(|p| {
             let mut clock = TickClock::new(p);
             clock.t_start = self.start_time;
             Ticks { clock, next: 0 }
@@ -393,10 +415,11 @@ impl<M: Model> Instance<M> {
             }
             self.build_model(func).map_err(|e| (e, false))?;
         }
+        let now = self.ticks.map_or(self.time, |k| k.clock.time(k.next));
         if self.outputs_dirty
             && let Some(m) = self.model.as_mut()
         {
-            m.outputs(&self.values)
+            m.outputs(&self.values, now)
                 .map_err(|e| (format!("{func}: {e}"), true))?;
             self.outputs_dirty = false;
         }
@@ -412,11 +435,12 @@ impl<M: Model> Instance<M> {
         match refresh {
             Some((e, true)) => self.model_failed(e),
             Some((e, false)) => self.fail(e),
-            None if var.is_settable() => self.fail(format!("{func}: {} has no value", var.name)),
+            None if var.is_settable() => self.fail(format!("{func}: {} has no value", var.name())),
             None if self.model.is_none() => self.fail(format!("{func}: no model")),
             None => self.fail(format!(
                 "{func}: the model gives no value for variable {} (vr {})",
-                var.name, var.vr
+                var.name(),
+                var.vr
             )),
         }
     }
@@ -466,7 +490,7 @@ impl<M: Model> Instance<M> {
         if !var.is_settable() {
             return self.fail(format!(
                 "{func}: variable {} (vr {}) is {} and cannot be set",
-                var.name,
+                var.name(),
                 var.vr,
                 causality_name(var.causality)
             ));
@@ -477,14 +501,14 @@ impl<M: Model> Instance<M> {
         {
             return self.fail(format!(
                 "{func}: variable {} (vr {}): value {} is not finite",
-                var.name,
+                var.name(),
                 var.vr,
                 g17(x)
             ));
         }
         self.fail(format!(
             "{func}: variable {} (vr {}) is a fixed parameter and cannot be set after initialization (value {})",
-            var.name,
+            var.name(),
             var.vr,
             value_text(v)
         ))
@@ -545,7 +569,7 @@ impl<M: Model> Instance<M> {
                         if let Some(old) = old {
                             self.values.set(vr, old);
                         }
-                        let name = M::VARIABLES[e.var as usize].name;
+                        let name = M::VARIABLES[e.var as usize].name();
                         return self.fail(format!(
                             "{func}: variable {name} rejected value {}: {err}",
                             value_text(v)
@@ -698,7 +722,7 @@ impl<M: Model> Instance<M> {
             if !ticks.due(k + 1, t) {
                 // What a master reads until the next tick: the outputs of this sample, as read
                 // before its update (a zero-order hold of tick k).
-                model.outputs(&self.values)?;
+                model.outputs(&self.values, ticks.clock.time(k))?;
                 last = Some(model.clone());
             }
             let t_k = if ticks.at(k, t) {
@@ -787,7 +811,7 @@ impl<M: Model> Instance<M> {
             w.bool(m.is_some());
             if let Some(m) = m {
                 let mut mw = StateWriter::new();
-                m.save_state(&mut mw);
+                crate::Persist::save(&m.state(), &mut mw);
                 let bytes = mw.into_bytes();
                 w.u64(bytes.len() as u64);
                 w.bytes(&bytes);
@@ -855,7 +879,8 @@ impl<M: Model> Instance<M> {
             }
             let mut mr = StateReader::new(r.bytes(len as usize).map_err(e)?);
             let mut m = M::new(&values).map_err(e)?;
-            m.load_state(&mut mr).map_err(e)?;
+            let state = <M::State as crate::Persist>::load(&mut mr).map_err(e)?;
+            m.restore(state).map_err(e)?;
             if mr.remaining() != 0 {
                 return Err(format!(
                     "{} unread bytes after the model state",
@@ -870,7 +895,7 @@ impl<M: Model> Instance<M> {
             return Err("serialized state holds outputs but no model".to_owned());
         }
         let next = r.u64().map_err(e)?;
-        let ticks = model.as_ref().and_then(|m| m.period()).map(|p| {
+        let ticks = model.as_ref().and(period::<M>(&values)).map(|p| {
             let mut clock = TickClock::new(p);
             clock.t_start = start_time;
             Ticks { clock, next }
