@@ -67,6 +67,11 @@ pub trait Recorder {
     fn sample(&mut self, time: f64, values: &[f64], strings: &[String]) -> Result<(), RecordError>;
     /// Last call, on every exit path: flush.
     fn finish(&mut self) -> Result<(), RecordError>;
+    /// Puts the rows so far where they survive the process (called before fmi2Terminate at
+    /// the run's end); more rows may follow. Default: nothing to do.
+    fn flush(&mut self) -> Result<(), RecordError> {
+        Ok(())
+    }
 }
 
 /// `*` matches any run of characters; everything else (including `[`) is literal.
@@ -291,6 +296,10 @@ impl Recorder for CsvRecorder {
     fn finish(&mut self) -> Result<(), RecordError> {
         self.out.flush().map_err(|e| self.io(e))
     }
+
+    fn flush(&mut self) -> Result<(), RecordError> {
+        self.out.flush().map_err(|e| self.io(e))
+    }
 }
 
 /// Keeps every sample in memory: `time[i]` and `columns[j][i]` for signal `j` (NaN for a
@@ -363,6 +372,9 @@ impl<R: Recorder + ?Sized> Recorder for Box<R> {
     fn finish(&mut self) -> Result<(), RecordError> {
         (**self).finish()
     }
+    fn flush(&mut self) -> Result<(), RecordError> {
+        (**self).flush()
+    }
 }
 
 impl<R: Recorder + ?Sized> Recorder for &mut R {
@@ -374,6 +386,9 @@ impl<R: Recorder + ?Sized> Recorder for &mut R {
     }
     fn finish(&mut self) -> Result<(), RecordError> {
         (**self).finish()
+    }
+    fn flush(&mut self) -> Result<(), RecordError> {
+        (**self).flush()
     }
 }
 
@@ -396,6 +411,10 @@ impl Recorder for Tee<'_> {
         let a = self.0.finish();
         let b = self.1.finish();
         a.and(b)
+    }
+    fn flush(&mut self) -> Result<(), RecordError> {
+        self.0.flush()?;
+        self.1.flush()
     }
 }
 

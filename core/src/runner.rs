@@ -13,6 +13,7 @@
 //! no more inputs or steps, and the end gets a row, as a stop time does ([`Termination`]).
 
 use std::sync::Arc;
+use std::sync::atomic::Ordering;
 use std::time::{Duration, Instant};
 
 use crate::recorder::{RecordError, Recorder, Signal, Source};
@@ -42,6 +43,15 @@ pub enum RunError {
         /// Output variable name.
         variable: String,
         /// Simulation time of the read, s.
+        time: f64,
+    },
+    /// [`RunOptions::interrupt`] became nonzero: the run stopped at an instant, its row done;
+    /// [`Runner::terminate`] still ends it cleanly.
+    #[error("interrupted ({code}) at t = {time} s")]
+    Interrupted {
+        /// The interrupt's value.
+        code: i32,
+        /// The last instant done, s.
         time: f64,
     },
 }
@@ -91,6 +101,9 @@ pub struct RunOptions<'a> {
     pub realtime: bool,
     /// Called at every recorded instant with (time s, fraction of the run done).
     pub progress: Option<&'a mut dyn FnMut(f64, f64)>,
+    /// Checked between events: nonzero (e.g. the number of a signal received) stops the run
+    /// at the next instant with [`RunError::Interrupted`] carrying the value.
+    pub interrupt: Option<&'a std::sync::atomic::AtomicI32>,
 }
 
 /// What a finished run did.
@@ -684,7 +697,8 @@ impl Runner {
         let result = self.events(units, recorder, until, options);
         self.phase = match result {
             Ok(true) => Phase::Done,
-            Ok(false) => Phase::Running,
+            // Interrupted at an instant: the units are fine and still to be terminated.
+            Ok(false) | Err(RunError::Interrupted { .. }) => Phase::Running,
             Err(_) => Phase::Failed,
         };
         result
@@ -729,6 +743,11 @@ impl Runner {
                 return Ok(false);
             }
             let t = self.schedule.time(k);
+            if let Some(code) = options.interrupt.map(|f| f.load(Ordering::Relaxed))
+                && code != 0
+            {
+                return Err(RunError::Interrupted { code, time: t });
+            }
             self.step_active(units, k, t)?;
             if self.stop == k {
                 // An FMU terminated without completing its step from t: t is the end.
@@ -750,6 +769,8 @@ impl Runner {
             self.k = next;
             self.event(units, recorder, options)?;
         }
+        // Every row on disk before fmi2Terminate: a hang there loses none.
+        recorder.flush()?;
         let t = self.schedule.time(self.stop);
         for (unit, c) in units.iter_mut().zip(&self.comps) {
             unit.terminate().map_err(|e| at(e, &c.name, t))?;
@@ -1822,6 +1843,7 @@ mod tests {
                 RunOptions {
                     realtime: true,
                     progress: Some(&mut progress),
+                    interrupt: None,
                 },
             )
             .unwrap();

@@ -7,6 +7,7 @@
 use std::fs::{self, File, OpenOptions};
 use std::io::{self, Read};
 use std::path::{Component, Path, PathBuf};
+use std::sync::atomic::{AtomicU64, Ordering};
 
 use tempfile::TempDir;
 
@@ -58,15 +59,74 @@ pub struct Limits {
     pub max_total_bytes: u64,
     /// Number of entries (files and folders).
     pub max_entries: usize,
+    /// The disk budget: uncompressed bytes over every extraction of this process (the .ssp,
+    /// the FMUs inside it, the FMUs of an .ssd; `--isolate` hosts load from these folders).
+    pub max_run_bytes: u64,
 }
+
+/// Environment variable that sets [`Limits::max_run_bytes`] (bytes, or with K, M, G suffix).
+pub const DISK_BUDGET_VAR: &str = "MRSIM_DISK_BUDGET";
+/// Environment variable that sets [`Limits::max_total_bytes`] (bytes, or with K, M, G suffix).
+pub const ARCHIVE_LIMIT_VAR: &str = "MRSIM_ARCHIVE_LIMIT";
 
 impl Default for Limits {
     fn default() -> Self {
         Self {
             max_total_bytes: 1 << 30,
             max_entries: 10_000,
+            max_run_bytes: 4 << 30,
         }
     }
+}
+
+impl Limits {
+    /// The defaults, with [`DISK_BUDGET_VAR`] and [`ARCHIVE_LIMIT_VAR`] applied when set.
+    pub fn from_env() -> Result<Self, String> {
+        let mut l = Self::default();
+        for (var, field) in [
+            (DISK_BUDGET_VAR, &mut l.max_run_bytes),
+            (ARCHIVE_LIMIT_VAR, &mut l.max_total_bytes),
+        ] {
+            if let Some(v) = std::env::var_os(var) {
+                let text = v.to_string_lossy();
+                *field = parse_bytes(&text).ok_or_else(|| {
+                    format!("{var}=`{text}`: expected a number of bytes (e.g. 8G)")
+                })?;
+            }
+        }
+        Ok(l)
+    }
+}
+
+/// `123`, `64K`, `8M`, `4G` (powers of 1024).
+fn parse_bytes(text: &str) -> Option<u64> {
+    let t = text.trim();
+    let (num, shift) = match t.as_bytes().last()? {
+        b'k' | b'K' => (&t[..t.len() - 1], 10),
+        b'm' | b'M' => (&t[..t.len() - 1], 20),
+        b'g' | b'G' => (&t[..t.len() - 1], 30),
+        _ => (t, 0),
+    };
+    num.trim().parse::<u64>().ok()?.checked_mul(1 << shift)
+}
+
+/// Uncompressed bytes extracted by this process so far (folders that still exist).
+static EXTRACTED: AtomicU64 = AtomicU64::new(0);
+
+/// Counts `n` bytes against the disk budget; false (nothing counted) when they do not fit.
+fn take_budget(n: u64, budget: u64) -> bool {
+    EXTRACTED
+        .fetch_update(Ordering::SeqCst, Ordering::SeqCst, |used| {
+            used.checked_add(n).filter(|&u| u <= budget)
+        })
+        .is_ok()
+}
+
+/// Gives back what a refused (and removed) extraction had counted.
+fn return_budget(n: u64) {
+    let _ = EXTRACTED.fetch_update(Ordering::SeqCst, Ordering::SeqCst, |u| {
+        Some(u.saturating_sub(n))
+    });
 }
 
 /// Extracts `archive` into a new temporary folder (`$TMPDIR/mrsim-XXXXXX`), removed when the
@@ -96,6 +156,24 @@ pub fn extract(archive: &Path, limits: &Limits) -> Result<TempDir, ArchiveError>
         .prefix("mrsim-")
         .tempdir()
         .map_err(io_err)?;
+    crate::guard::track_temp_dir(dir.path());
+    let mut counted = 0;
+    let result = extract_into(&mut zip, archive, &dir, limits, &mut counted);
+    if result.is_err() {
+        // The folder goes with `dir`; so does its share of the budget.
+        return_budget(counted);
+    }
+    result.map(|()| dir)
+}
+
+/// The entries of `zip` into `dir`; `counted`: bytes taken from the disk budget so far.
+fn extract_into(
+    zip: &mut zip::ZipArchive<File>,
+    archive: &Path,
+    dir: &TempDir,
+    limits: &Limits,
+    counted: &mut u64,
+) -> Result<(), ArchiveError> {
     let mut remaining = limits.max_total_bytes;
     for i in 0..zip.len() {
         let mut entry = zip.by_index(i).map_err(|e| ArchiveError::Zip {
@@ -137,26 +215,43 @@ pub fn extract(archive: &Path, limits: &Limits) -> Result<TempDir, ArchiveError>
                     write_err(e)
                 }
             })?;
-        // Read one byte past the budget: reaching it means the entry is too large.
-        let copied = io::copy(&mut (&mut entry).take(remaining + 1), &mut out).map_err(|e| {
-            ArchiveError::Zip {
+        // Read one byte past the smaller budget: reaching it means the entry is too large (so
+        // no more than that is ever written).
+        let run_left = limits
+            .max_run_bytes
+            .saturating_sub(EXTRACTED.load(Ordering::SeqCst));
+        let cap = remaining.min(run_left);
+        let copied =
+            io::copy(&mut (&mut entry).take(cap + 1), &mut out).map_err(|e| ArchiveError::Zip {
                 archive: archive.to_path_buf(),
                 entry: Some(name.clone()),
                 message: e.to_string(),
-            }
-        })?;
+            })?;
         if copied > remaining {
             return Err(ArchiveError::Limit {
                 archive: archive.to_path_buf(),
                 message: format!(
-                    "entry `{name}` takes the uncompressed total over the limit of {} bytes",
+                    "entry `{name}` takes the uncompressed total over the limit of {} bytes \
+                     ({ARCHIVE_LIMIT_VAR} raises it)",
                     limits.max_total_bytes
                 ),
             });
         }
         remaining -= copied;
+        if !take_budget(copied, limits.max_run_bytes) {
+            return Err(ArchiveError::Limit {
+                archive: archive.to_path_buf(),
+                message: format!(
+                    "entry `{name}` takes what this run extracted over the disk budget of {} \
+                     bytes, counted over the archive, the FMUs inside it and every other FMU \
+                     ({DISK_BUDGET_VAR} raises it)",
+                    limits.max_run_bytes
+                ),
+            });
+        }
+        *counted += copied;
     }
-    Ok(dir)
+    Ok(())
 }
 
 /// The entry name as a path inside the folder, or why it is refused. `Ok(None)`: the name

@@ -6,6 +6,7 @@ use std::fmt::Write as _;
 use std::io::IsTerminal;
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
+use std::sync::{Arc, Mutex};
 
 use clap::{Parser, Subcommand, ValueEnum};
 
@@ -36,9 +37,9 @@ enum Command {
     Info(FileArgs),
     /// Load the file and build its schedule (wiring, rates, algebraic loops), then stop.
     Validate(FileArgs),
-    /// Internal (`--isolate`): host one FMU instance, serving calls over stdin/stdout.
+    /// Internal (`--isolate`): host one FMU instance, serving calls over two descriptors.
     #[command(name = "__unit-host", hide = true)]
-    UnitHost { fmu: PathBuf, instance: String },
+    UnitHost(HostArgs),
 }
 
 #[derive(Debug, clap::Args)]
@@ -82,6 +83,35 @@ struct RunArgs {
     /// Run each FMU in its own process, so a crashing FMU ends the run with an error.
     #[arg(long)]
     isolate: bool,
+    /// Seconds an FMI call may take (0: no limit). Under --isolate the host is killed and the
+    /// run fails (default 60); in-process mrsim flushes the results and exits 1, the call
+    /// itself cannot be interrupted (default: no limit).
+    #[arg(long, value_name = "SECONDS", value_parser = parse_seconds)]
+    call_timeout: Option<std::time::Duration>,
+}
+
+fn parse_seconds(s: &str) -> Result<std::time::Duration, String> {
+    let x: f64 = s
+        .trim()
+        .parse()
+        .map_err(|_| format!("`{s}` is not a number of seconds"))?;
+    std::time::Duration::try_from_secs_f64(x).map_err(|_| format!("`{s}`: not a duration"))
+}
+
+/// The hidden host subcommand's arguments (see `isolate`).
+#[derive(Debug, clap::Args)]
+struct HostArgs {
+    /// The folder mrsim extracted the FMU to.
+    #[arg(long)]
+    dir: PathBuf,
+    /// Descriptor of the request pipe.
+    #[arg(long)]
+    requests: i32,
+    /// Descriptor of the reply pipe.
+    #[arg(long)]
+    replies: i32,
+    fmu: PathBuf,
+    instance: String,
 }
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
@@ -130,7 +160,15 @@ pub fn main_with_args(args: impl IntoIterator<Item = OsString>) -> ExitCode {
         Command::Run(args) => run(&args),
         Command::Info(args) => info(&args),
         Command::Validate(args) => validate(&args),
-        Command::UnitHost { fmu, instance } => return crate::isolate::host(&fmu, &instance),
+        Command::UnitHost(h) => {
+            return crate::isolate::host(&crate::isolate::HostArgs {
+                fmu: &h.fmu,
+                dir: &h.dir,
+                instance: &h.instance,
+                requests: h.requests,
+                replies: h.replies,
+            });
+        }
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,
@@ -204,28 +242,76 @@ fn failure(e: Error, out: Option<&Path>) -> Failure {
 
 /// The CSV file, and the columns in memory too when a plot is drawn (as `Tee`: both get every
 /// call and are both finished; the first error is returned).
+/// The CSV is shared with [`crate::guard`], which flushes it when the process must end inside an
+/// FMI call (an FMU's exit(), a call timeout).
 struct Output {
-    csv: CsvRecorder,
+    csv: SharedCsv,
     memory: Option<MemoryRecorder>,
+}
+
+type SharedCsv = Arc<Mutex<CsvRecorder>>;
+
+fn csv(shared: &SharedCsv) -> std::sync::MutexGuard<'_, CsvRecorder> {
+    shared.lock().unwrap_or_else(|e| e.into_inner())
 }
 
 impl Recorder for Output {
     fn start(&mut self, signals: &[Signal]) -> Result<(), RecordError> {
-        self.csv.start(signals)?;
+        csv(&self.csv).start(signals)?;
         self.memory.as_mut().map_or(Ok(()), |m| m.start(signals))
     }
 
     fn sample(&mut self, time: f64, values: &[f64], strings: &[String]) -> Result<(), RecordError> {
-        self.csv.sample(time, values, strings)?;
+        csv(&self.csv).sample(time, values, strings)?;
         self.memory
             .as_mut()
             .map_or(Ok(()), |m| m.sample(time, values, strings))
     }
 
     fn finish(&mut self) -> Result<(), RecordError> {
-        let a = self.csv.finish();
+        let a = csv(&self.csv).finish();
         let b = self.memory.as_mut().map_or(Ok(()), Recorder::finish);
         a.and(b)
+    }
+
+    fn flush(&mut self) -> Result<(), RecordError> {
+        csv(&self.csv).flush()
+    }
+}
+
+/// What [`crate::guard`] calls to save the complete rows: finishes the CSV and keeps it locked
+/// (the process ends right after; no row may follow).
+fn emergency_flush(shared: SharedCsv) -> Box<dyn FnMut() + Send> {
+    Box::new(move || {
+        let t0 = std::time::Instant::now();
+        while t0.elapsed() < std::time::Duration::from_secs(1) {
+            if let Ok(mut c) = shared.try_lock() {
+                let _ = c.finish();
+                std::mem::forget(c);
+                return;
+            }
+            std::thread::sleep(std::time::Duration::from_millis(5));
+        }
+    })
+}
+
+/// A run ended by a signal: exit code 128 + its number, one line.
+fn interrupted(signal: i32, e: &Error, file: &Path, out: &Path) -> Failure {
+    let at = match e {
+        Error::Run {
+            source: crate::runner::RunError::Interrupted { time, .. },
+            ..
+        } => format!(" at t = {time} s"),
+        _ => String::new(),
+    };
+    Failure {
+        code: u8::try_from(crate::guard::exit_code(signal)).unwrap_or(1),
+        message: format!(
+            "{}: interrupted by {}{at}; stopped at the last complete row (results so far are in `{}`)",
+            file.display(),
+            crate::guard::signal_name(signal),
+            out.display()
+        ),
     }
 }
 
@@ -240,17 +326,39 @@ fn run(args: &RunArgs) -> Result<(), Failure> {
         .as_deref()
         .map(split_signals)
         .unwrap_or_default();
-    let mut sim = builder(&args.file)
+    crate::guard::install();
+    let results = format!(" (results so far are in `{}`)", args.out.display());
+    crate::guard::set_context(file.display().to_string(), String::new(), None);
+    if !args.isolate {
+        crate::guard::start_watchdog(args.call_timeout.filter(|t| !t.is_zero()));
+    }
+    let limits = crate::archive::Limits::from_env().map_err(bad_input)?;
+    let mut b = builder(&args.file)
+        .limits(limits)
         .algorithm(algorithm)
         .signals(patterns)
-        .isolate(args.isolate)
+        .isolate(args.isolate);
+    if let Some(t) = args.call_timeout {
+        b = b.call_timeout(t);
+    }
+    let mut shared = None;
+    let mut sim = b
         .build_with_recorder(|_| {
+            let csv = Arc::new(Mutex::new(CsvRecorder::create(&args.out)?));
+            shared = Some(Arc::clone(&csv));
             Ok(Output {
-                csv: CsvRecorder::create(&args.out)?,
+                csv,
                 memory: args.plot.is_some().then(MemoryRecorder::default),
             })
         })
         .map_err(|e| failure(e, None))?;
+    if let Some(csv) = shared {
+        crate::guard::set_context(
+            file.display().to_string(),
+            results,
+            Some(emergency_flush(csv)),
+        );
+    }
     warn_all(sim.warnings());
     if let Some(note) = sim.note() {
         eprintln!("mrsim: info: {note}");
@@ -274,10 +382,18 @@ fn run(args: &RunArgs) -> Result<(), Failure> {
     let options = RunOptions {
         realtime: args.realtime,
         progress: Some(&mut progress),
+        interrupt: Some(&crate::guard::SIGNAL),
     };
     let result = sim.run_with(options);
     if let Some(bar) = &bar {
         bar.finish_and_clear();
+    }
+    let signal = crate::guard::SIGNAL.load(std::sync::atomic::Ordering::SeqCst);
+    if let (Err(e), true) = (&result, signal != 0) {
+        let f = interrupted(signal, e, file, &args.out);
+        // Units terminated and freed, hosts reaped, extraction folders removed.
+        drop(sim);
+        return Err(f);
     }
     // Unit, recorder and setup failures all mean the simulation did not complete.
     let stats = result.map_err(|e| failure(e, Some(&args.out)))?;

@@ -3,8 +3,12 @@
 //! taking mrsim down with it.
 //!
 //! mrsim re-executes itself ([`std::env::current_exe`]) as the hidden subcommand
-//! `mrsim __unit-host FMU INSTANCE`, which extracts and instantiates one FMU and serves the
-//! [`Unit`] calls over its stdin/stdout with a small binary protocol (little-endian):
+//! `mrsim __unit-host --dir DIR --requests R --replies W FMU INSTANCE`, which instantiates one
+//! FMU from the folder mrsim already extracted it to (one extraction per FMU file, shared by
+//! every instance and counted once in the disk budget) and serves the [`Unit`] calls over two
+//! pipes of their own, descriptors R and W (the host's stdin is /dev/null and its stdout goes
+//! to mrsim's stderr, so an FMU that reads stdin or prints cannot disturb the protocol). The
+//! protocol is small and binary (little-endian):
 //!
 //! * request: opcode `u8`, then its arguments (`u32` count, `u32` value references, values);
 //! * reply: `0` then the values read, or `1` then the error: function `str`, time `f64`,
@@ -13,22 +17,27 @@
 //!   fmi2LastSuccessfulTime `f64` (NaN when unknown);
 //! * first of all the host sends one reply to "instantiate": `0`, or `1` and the message.
 //!
-//! [`IsolatedUnit`] is the parent's side. A host that dies (EOF on its stdout, broken pipe)
-//! becomes a [`UnitError`] with status Fatal whose message gives the exit status or signal.
-//! Children get a TMPDIR of their own inside mrsim's, removed when the last unit is dropped,
-//! so even a crashed child leaves no extraction folder behind. FMUs that print to stdout do
-//! not disturb the protocol: the host moves stdout to stderr before loading the FMU.
+//! [`IsolatedUnit`] is the parent's side. It never waits on the pipe alone: it polls the pipe
+//! in slices of 20 ms and looks at the host itself (waitpid) in between, so a host that exits
+//! is seen even when a grandchild it forked keeps the pipe open; a call that takes longer than
+//! the call timeout kills the host. Either becomes a [`UnitError`] with status Fatal whose
+//! message gives the exit status or signal, or the time waited. Children get a TMPDIR of their
+//! own inside mrsim's, removed when the last unit is dropped, so even a crashed child leaves no
+//! folder behind; they ignore SIGINT and SIGHUP (mrsim stops them itself) and are killed by the
+//! kernel if mrsim dies (PR_SET_PDEATHSIG).
 
 use std::fs::File;
 use std::io::{self, BufReader, BufWriter, Read, Write};
+use std::os::fd::{AsRawFd, FromRawFd, OwnedFd, RawFd};
+use std::os::unix::process::CommandExt;
 use std::path::{Path, PathBuf};
-use std::process::{Child, ChildStdin, ChildStdout, Command, ExitCode, ExitStatus, Stdio};
+use std::process::{Child, Command, ExitCode, ExitStatus, Stdio};
 use std::sync::Arc;
+use std::sync::atomic::Ordering;
 use std::time::{Duration, Instant};
 
 use tempfile::TempDir;
 
-use crate::archive::Limits;
 use crate::fmu::{Fmu, FmuUnit};
 use crate::load::{ComponentInfo, LoadError, UnitFactory};
 use crate::unit::{Status, Stepped, Unit, UnitError};
@@ -39,26 +48,7 @@ pub const HOST_COMMAND: &str = "__unit-host";
 /// How long a child may take to exit once its stdin is closed, before it is killed.
 const EXIT_GRACE: Duration = Duration::from_secs(5);
 
-/// FMI function names a reply may carry (UnitError wants a `&'static str`).
-const FUNCTIONS: [&str; 17] = [
-    "fmi2SetupExperiment",
-    "fmi2EnterInitializationMode",
-    "fmi2ExitInitializationMode",
-    "fmi2GetReal",
-    "fmi2SetReal",
-    "fmi2GetInteger",
-    "fmi2SetInteger",
-    "fmi2GetBoolean",
-    "fmi2SetBoolean",
-    "fmi2DoStep",
-    "fmi2GetBooleanStatus",
-    "fmi2GetRealStatus",
-    "fmi2Terminate",
-    "fmi2SetString",
-    "fmi2GetString",
-    "fmi2Instantiate",
-    "fmi2FreeInstance",
-];
+use crate::guard::FUNCTIONS;
 
 mod op {
     pub const ENTER_INIT: u8 = 1;
@@ -152,19 +142,39 @@ fn get_vrs(r: &mut impl Read) -> io::Result<Vec<u32>> {
 
 // --- the child ---
 
-/// `mrsim __unit-host FMU INSTANCE`: serves one instance until stdin closes.
-pub fn host(fmu_path: &Path, instance: &str) -> ExitCode {
-    // The protocol keeps the real stdout; whatever the FMU prints goes to stderr.
-    let Some(proto) = take_stdout() else {
-        eprintln!("mrsim: error: {HOST_COMMAND}: cannot set up the protocol pipe");
-        return ExitCode::from(2);
+/// Where the host finds its FMU and its protocol (the hidden subcommand's arguments).
+pub struct HostArgs<'a> {
+    /// The .fmu (for messages).
+    pub fmu: &'a Path,
+    /// The folder mrsim extracted it to.
+    pub dir: &'a Path,
+    /// The instance name.
+    pub instance: &'a str,
+    /// Descriptor the requests arrive on.
+    pub requests: RawFd,
+    /// Descriptor the replies go to.
+    pub replies: RawFd,
+}
+
+/// `mrsim __unit-host ...`: serves one instance until the request pipe closes.
+pub fn host(args: &HostArgs<'_>) -> ExitCode {
+    crate::guard::host_setup();
+    // SAFETY: the parent passes these two descriptors open and owned by nobody else here;
+    // they are closed on exec (an FMU that runs a program does not hand them on).
+    let (req, rep) = unsafe {
+        libc::fcntl(args.requests, libc::F_SETFD, libc::FD_CLOEXEC);
+        libc::fcntl(args.replies, libc::F_SETFD, libc::FD_CLOEXEC);
+        (
+            File::from_raw_fd(args.requests),
+            File::from_raw_fd(args.replies),
+        )
     };
-    let mut out = BufWriter::new(proto);
-    let mut inp = BufReader::new(io::stdin().lock());
-    let opened = Fmu::open(fmu_path, &Limits::default()).and_then(|mut f| {
+    let mut out = BufWriter::new(rep);
+    let mut inp = BufReader::new(req);
+    let opened = Fmu::open_extracted(args.fmu, args.dir).and_then(|mut f| {
         f.load_library()?;
         let f = Arc::new(f);
-        FmuUnit::instantiate(&f, instance, false)
+        FmuUnit::instantiate(&f, args.instance, false)
     });
     let mut unit = match opened {
         Ok(u) => u,
@@ -192,28 +202,6 @@ pub fn host(fmu_path: &Path, instance: &str) -> ExitCode {
             return ExitCode::from(1);
         }
     }
-}
-
-/// A duplicate of fd 1 for the protocol, with fd 1 itself pointed at stderr.
-#[cfg(unix)]
-fn take_stdout() -> Option<File> {
-    use std::os::fd::AsFd;
-    unsafe extern "C" {
-        fn dup2(old: i32, new: i32) -> i32;
-    }
-    let proto = io::stdout().as_fd().try_clone_to_owned().ok()?;
-    // SAFETY: plain POSIX dup2 on the process's own standard descriptors.
-    if unsafe { dup2(2, 1) } < 0 {
-        return None;
-    }
-    Some(File::from(proto))
-}
-
-#[cfg(not(unix))]
-fn take_stdout() -> Option<File> {
-    use std::os::windows::io::AsHandle;
-    let h = io::stdout().as_handle().try_clone_to_owned().ok()?;
-    Some(File::from(h))
 }
 
 fn reply_err(out: &mut impl Write, e: &UnitError) -> io::Result<()> {
@@ -333,36 +321,112 @@ fn serve(unit: &mut FmuUnit, opcode: u8, r: &mut impl Read, w: &mut impl Write) 
 
 // --- the parent ---
 
+/// Why a wait for the host's reply ended without one.
+#[derive(Debug, Clone, Copy)]
+enum Gone {
+    /// The host process exited (or was killed).
+    Exited,
+    /// The call took longer than the call timeout.
+    TimedOut(Duration),
+    /// mrsim received a signal and the host did not answer within the grace.
+    Interrupted,
+}
+
+/// After a signal the host gets this long to answer a call, then it is killed.
+const INTERRUPT_GRACE: Duration = Duration::from_secs(2);
+
+/// The reply pipe, read only when poll says so; between 20 ms slices the host process itself
+/// is checked (waitpid), then the call's deadline and mrsim's signal flag.
+struct Replies {
+    pipe: File,
+    child: Child,
+    timeout: Option<Duration>,
+    /// Of the call in progress.
+    started: Instant,
+    interrupted_at: Option<Instant>,
+    gone: Option<Gone>,
+}
+
+impl Replies {
+    fn poll(&self, ms: i32) -> io::Result<bool> {
+        let mut p = libc::pollfd {
+            fd: self.pipe.as_raw_fd(),
+            events: libc::POLLIN,
+            revents: 0,
+        };
+        // SAFETY: one valid pollfd.
+        let r = unsafe { libc::poll(&mut p, 1, ms) };
+        if r < 0 {
+            let e = io::Error::last_os_error();
+            return if e.kind() == io::ErrorKind::Interrupted {
+                Ok(false)
+            } else {
+                Err(e)
+            };
+        }
+        Ok(r > 0)
+    }
+}
+
+impl Read for Replies {
+    fn read(&mut self, buf: &mut [u8]) -> io::Result<usize> {
+        if self.gone.is_some() {
+            return Err(io::Error::other("the isolated FMU process is gone"));
+        }
+        loop {
+            if self.poll(20)? {
+                return self.pipe.read(buf);
+            }
+            let gone = if matches!(self.child.try_wait(), Ok(Some(_)) | Err(_)) {
+                // What it wrote before exiting is still read.
+                if self.poll(0)? {
+                    return self.pipe.read(buf);
+                }
+                Some(Gone::Exited)
+            } else if let Some(t) = self.timeout.filter(|t| self.started.elapsed() > *t) {
+                Some(Gone::TimedOut(t))
+            } else if crate::guard::SIGNAL.load(Ordering::Relaxed) != 0 {
+                let at = *self.interrupted_at.get_or_insert_with(Instant::now);
+                (at.elapsed() > INTERRUPT_GRACE).then_some(Gone::Interrupted)
+            } else {
+                None
+            };
+            if let Some(g) = gone {
+                self.gone = Some(g);
+                return Err(io::Error::other("no reply from the isolated FMU process"));
+            }
+        }
+    }
+}
+
 /// One FMU instance in a child process, as a [`Unit`].
 pub struct IsolatedUnit {
     name: String,
-    child: Child,
-    to: Option<BufWriter<ChildStdin>>,
-    from: BufReader<ChildStdout>,
+    to: Option<BufWriter<File>>,
+    from: BufReader<Replies>,
     /// Set once the child is gone: the error every later call returns.
     dead: Option<String>,
+    /// The extraction folder the host loads from; kept until the host is gone.
+    _fmu: Arc<Fmu>,
     /// The children's TMPDIR; removed after the last unit (and its child) is gone.
     _tmp: Arc<TempDir>,
 }
 
 /// How a finished child ended, in words.
 fn describe(status: ExitStatus) -> String {
-    #[cfg(unix)]
-    {
-        use std::os::unix::process::ExitStatusExt;
-        if let Some(sig) = status.signal() {
-            let name = match sig {
-                4 => " (SIGILL)",
-                6 => " (SIGABRT)",
-                7 => " (SIGBUS)",
-                8 => " (SIGFPE)",
-                9 => " (SIGKILL)",
-                11 => " (SIGSEGV)",
-                15 => " (SIGTERM)",
-                _ => "",
-            };
-            return format!("the isolated FMU process was killed by signal {sig}{name}");
-        }
+    use std::os::unix::process::ExitStatusExt;
+    if let Some(sig) = status.signal() {
+        let name = match sig {
+            4 => " (SIGILL)",
+            6 => " (SIGABRT)",
+            7 => " (SIGBUS)",
+            8 => " (SIGFPE)",
+            9 => " (SIGKILL)",
+            11 => " (SIGSEGV)",
+            15 => " (SIGTERM)",
+            _ => "",
+        };
+        return format!("the isolated FMU process was killed by signal {sig}{name}");
     }
     match status.code() {
         Some(c) => format!("the isolated FMU process exited with status {c}"),
@@ -370,62 +434,135 @@ fn describe(status: ExitStatus) -> String {
     }
 }
 
+/// A pipe whose both ends are closed on exec: (read end, write end).
+fn pipe() -> io::Result<(OwnedFd, OwnedFd)> {
+    let mut fds = [0; 2];
+    // SAFETY: pipe2 fills two descriptors, which we then own.
+    if unsafe { libc::pipe2(fds.as_mut_ptr(), libc::O_CLOEXEC) } < 0 {
+        return Err(io::Error::last_os_error());
+    }
+    // SAFETY: both are fresh descriptors owned by nobody else.
+    Ok(unsafe { (OwnedFd::from_raw_fd(fds[0]), OwnedFd::from_raw_fd(fds[1])) })
+}
+
 impl IsolatedUnit {
-    /// Starts `mrsim __unit-host fmu name` and waits for its instance.
-    fn spawn(exe: &Path, fmu: &Path, name: &str, tmp: &Arc<TempDir>) -> Result<Self, String> {
-        let mut child = Command::new(exe)
-            .arg(HOST_COMMAND)
-            .arg(fmu)
+    /// Starts the host of component `name` of `fmu` and waits for its instance.
+    fn spawn(
+        exe: &Path,
+        fmu: &Arc<Fmu>,
+        name: &str,
+        tmp: &Arc<TempDir>,
+        timeout: Option<Duration>,
+    ) -> Result<Self, String> {
+        let (req_r, req_w) = pipe().map_err(|e| format!("--isolate: pipe: {e}"))?;
+        let (rep_r, rep_w) = pipe().map_err(|e| format!("--isolate: pipe: {e}"))?;
+        let (child_in, child_out) = (req_r.as_raw_fd(), rep_w.as_raw_fd());
+        // The host's stdout is a copy of mrsim's stderr. SAFETY: plain dup of fd 2.
+        let stdout = unsafe { libc::dup(2) };
+        let stdout = if stdout >= 0 {
+            // SAFETY: a fresh descriptor from dup.
+            Stdio::from(unsafe { OwnedFd::from_raw_fd(stdout) })
+        } else {
+            Stdio::null()
+        };
+        let mut cmd = Command::new(exe);
+        cmd.arg(HOST_COMMAND)
+            .arg("--dir")
+            .arg(fmu.dir())
+            .arg("--requests")
+            .arg(child_in.to_string())
+            .arg("--replies")
+            .arg(child_out.to_string())
+            .arg(&fmu.path)
             .arg(name)
             .env("TMPDIR", tmp.path())
-            .stdin(Stdio::piped())
-            .stdout(Stdio::piped())
-            .stderr(Stdio::inherit())
+            .stdin(Stdio::null())
+            .stdout(stdout)
+            .stderr(Stdio::inherit());
+        // SAFETY: only fcntl between fork and exec (async-signal-safe): the host's two protocol
+        // descriptors are kept open across exec, every other one of ours is closed on exec.
+        unsafe {
+            cmd.pre_exec(move || {
+                for fd in [child_in, child_out] {
+                    if libc::fcntl(fd, libc::F_SETFD, 0) < 0 {
+                        return Err(io::Error::last_os_error());
+                    }
+                }
+                Ok(())
+            });
+        }
+        let child = cmd
             .spawn()
             .map_err(|e| format!("cannot start {}: {e}", exe.display()))?;
-        let (Some(to), Some(from)) = (child.stdin.take(), child.stdout.take()) else {
-            let _ = child.kill();
-            let _ = child.wait();
-            return Err("no pipes to the isolated FMU process".into());
-        };
+        drop((req_r, rep_w));
         let mut unit = Self {
             name: name.to_string(),
-            child,
-            to: Some(BufWriter::new(to)),
-            from: BufReader::new(from),
+            to: Some(BufWriter::new(File::from(req_w))),
+            from: BufReader::new(Replies {
+                pipe: File::from(rep_r),
+                child,
+                timeout,
+                started: Instant::now(),
+                interrupted_at: None,
+                gone: None,
+            }),
             dead: None,
+            _fmu: Arc::clone(fmu),
             _tmp: Arc::clone(tmp),
         };
         match get_u8(&mut unit.from) {
             Ok(0) => Ok(unit),
             Ok(_) => Err(get_str(&mut unit.from).unwrap_or_else(|e| e.to_string())),
             Err(_) => {
-                let why = unit.reap();
+                let why = unit.reap(true);
                 Err(format!(
                     "{}: component `{name}`: fmi2Instantiate: {why}",
-                    fmu.display()
+                    fmu.path.display()
                 ))
             }
         }
     }
 
-    /// The child is gone or unusable: close its stdin, collect its status, describe it.
-    fn reap(&mut self) -> String {
+    fn child(&mut self) -> &mut Child {
+        &mut self.from.get_mut().child
+    }
+
+    /// The child is gone or unusable: close its pipe, collect its status (killing it at once
+    /// when it timed out or mrsim is stopping, after a grace otherwise), describe it.
+    fn reap(&mut self, in_call: bool) -> String {
         self.to = None;
+        let gone = self.from.get_ref().gone;
+        let grace = match gone {
+            Some(Gone::TimedOut(_) | Gone::Interrupted) => Duration::ZERO,
+            _ if crate::guard::SIGNAL.load(Ordering::Relaxed) != 0 => INTERRUPT_GRACE,
+            _ => EXIT_GRACE,
+        };
         let t0 = Instant::now();
         let status = loop {
-            match self.child.try_wait() {
+            match self.child().try_wait() {
                 Ok(Some(s)) => break Some(s),
-                Ok(None) if t0.elapsed() < EXIT_GRACE => {
-                    std::thread::sleep(Duration::from_millis(5))
-                }
+                Ok(None) if t0.elapsed() < grace => std::thread::sleep(Duration::from_millis(5)),
                 _ => {
-                    let _ = self.child.kill();
-                    break self.child.wait().ok();
+                    let _ = self.child().kill();
+                    break self.child().wait().ok();
                 }
             }
         };
-        let why = status.map_or_else(|| "the isolated FMU process is gone".into(), describe);
+        let ended = status.map_or_else(|| "the isolated FMU process is gone".into(), describe);
+        let why = match gone {
+            Some(Gone::TimedOut(t)) => format!(
+                "no reply within {} s (call timeout, --call-timeout): the isolated FMU process \
+                 was killed",
+                t.as_secs_f64()
+            ),
+            Some(Gone::Interrupted) => {
+                "mrsim was interrupted and the isolated FMU process did not answer: it was \
+                 killed"
+                    .into()
+            }
+            Some(Gone::Exited) | None if in_call => format!("{ended} during the call"),
+            _ => ended,
+        };
         self.dead = Some(why.clone());
         why
     }
@@ -446,10 +583,15 @@ impl IsolatedUnit {
         &mut self,
         function: &'static str,
         opcode: u8,
-        write: impl FnOnce(&mut BufWriter<ChildStdin>) -> io::Result<()>,
+        write: impl FnOnce(&mut BufWriter<File>) -> io::Result<()>,
     ) -> Result<(), UnitError> {
         if let Some(why) = &self.dead {
             return Err(self.fail(function, why.clone()));
+        }
+        {
+            let r = self.from.get_mut();
+            r.started = Instant::now();
+            r.interrupted_at = None;
         }
         let sent = match self.to.as_mut() {
             Some(w) => w
@@ -483,13 +625,13 @@ impl IsolatedUnit {
                 match reply {
                     Ok(e) => Err(e),
                     Err(_) => {
-                        let why = self.reap();
+                        let why = self.reap(true);
                         Err(self.fail(function, why))
                     }
                 }
             }
             Err(_) => {
-                let why = self.reap();
+                let why = self.reap(true);
                 Err(self.fail(function, why))
             }
         }
@@ -505,7 +647,7 @@ impl IsolatedUnit {
         for _ in 0..n {
             let mut b = [0u8; N];
             if self.from.read_exact(&mut b).is_err() {
-                let why = self.reap();
+                let why = self.reap(true);
                 return Err(self.fail(function, why));
             }
             out.push(b);
@@ -519,7 +661,7 @@ impl IsolatedUnit {
             match get_str(&mut self.from) {
                 Ok(s) => *o = s,
                 Err(_) => {
-                    let why = self.reap();
+                    let why = self.reap(true);
                     return Err(self.fail(function, why));
                 }
             }
@@ -620,21 +762,25 @@ impl Unit for IsolatedUnit {
 
 impl Drop for IsolatedUnit {
     fn drop(&mut self) {
-        // Closing stdin tells the host to free its instance and exit.
+        // Closing the request pipe tells the host to free its instance and exit.
         if self.dead.is_none() {
-            self.reap();
+            self.reap(false);
         }
     }
 }
 
+/// Default call timeout under `--isolate`: a call that has not returned after a minute is
+/// taken as a hang.
+pub const DEFAULT_CALL_TIMEOUT: Duration = Duration::from_secs(60);
+
 /// The [`UnitFactory`] of `--isolate`: one `mrsim __unit-host` process per component. The
-/// system is resolved in this process without loading any binary; each child opens the
-/// component's .fmu itself (for an .ssp, inside the archive's extraction folder, which the
-/// loader keeps until every child has its instance).
+/// system is resolved in this process without loading any binary; each child loads the
+/// component's FMU from the folder this process extracted it to (one per FMU file).
 pub struct Isolated {
     exe: PathBuf,
     /// The children's TMPDIR, shared with every unit and removed after the last one.
     tmp: Arc<TempDir>,
+    timeout: Option<Duration>,
 }
 
 impl Isolated {
@@ -655,10 +801,19 @@ impl Isolated {
             .map_err(|e| LoadError::Isolation {
                 message: format!("--isolate: cannot create a temporary folder: {e}"),
             })?;
+        crate::guard::track_temp_dir(tmp.path());
         Ok(Self {
             exe,
             tmp: Arc::new(tmp),
+            timeout: Some(DEFAULT_CALL_TIMEOUT),
         })
+    }
+
+    /// A call that does not return within `timeout` kills its host (`None`: wait forever).
+    /// Default: [`DEFAULT_CALL_TIMEOUT`].
+    pub fn call_timeout(mut self, timeout: Option<Duration>) -> Self {
+        self.timeout = timeout;
+        self
     }
 }
 
@@ -668,8 +823,14 @@ impl UnitFactory for Isolated {
     }
 
     fn instantiate(&self, component: &ComponentInfo) -> Result<Box<dyn Unit>, LoadError> {
-        let unit = IsolatedUnit::spawn(&self.exe, &component.fmu.path, &component.name, &self.tmp)
-            .map_err(|message| LoadError::Isolation { message })?;
+        let unit = IsolatedUnit::spawn(
+            &self.exe,
+            &component.fmu,
+            &component.name,
+            &self.tmp,
+            self.timeout,
+        )
+        .map_err(|message| LoadError::Isolation { message })?;
         Ok(Box::new(unit))
     }
 }

@@ -13,6 +13,7 @@ pub use mrsim_core::{rational, recorder, runner, schedule, system, unit};
 pub mod archive;
 pub mod cli;
 pub mod fmu;
+pub(crate) mod guard;
 pub(crate) mod isolate;
 pub mod load;
 pub(crate) mod plot;

@@ -218,6 +218,7 @@ pub struct SimulationBuilder {
     params: Vec<String>,
     overrides: Vec<ParamOverride>,
     isolate: bool,
+    call_timeout: Option<std::time::Duration>,
     verbose: bool,
     limits: Limits,
 }
@@ -255,6 +256,7 @@ impl SimulationBuilder {
             params: Vec::new(),
             overrides: Vec::new(),
             isolate: false,
+            call_timeout: None,
             verbose: false,
             limits: Limits::default(),
         }
@@ -316,6 +318,15 @@ impl SimulationBuilder {
         self
     }
 
+    /// Under [`Self::isolate`]: a unit call that does not return within `timeout` kills its
+    /// process and fails the run (zero: wait forever). Default:
+    /// 60 s. In-process calls cannot be interrupted; the
+    /// CLI's watchdog covers them (docs/reliability.md).
+    pub fn call_timeout(mut self, timeout: std::time::Duration) -> Self {
+        self.call_timeout = Some(timeout);
+        self
+    }
+
     /// Prints fmi2OK-level FMU messages and turns the FMUs' debug logging on (in-process).
     pub fn verbose(mut self, verbose: bool) -> Self {
         self.verbose = verbose;
@@ -367,7 +378,11 @@ impl SimulationBuilder {
         let loaded = match self.source {
             Source::File(ref path) => {
                 let factory: Box<dyn UnitFactory> = if self.isolate {
-                    Box::new(Isolated::new()?)
+                    let isolated = Isolated::new()?;
+                    Box::new(match self.call_timeout {
+                        Some(t) => isolated.call_timeout((!t.is_zero()).then_some(t)),
+                        None => isolated,
+                    })
                 } else {
                     Box::new(InProcess {
                         verbose: self.verbose,
@@ -664,8 +679,13 @@ impl<R: Recorder> Simulation<R> {
     /// Ends the run at the current instant: every unit terminated, the recorder finished (the
     /// rows so far stay valid). Does nothing more once the run has ended.
     pub fn stop(&mut self) -> Result<RunStats, Error> {
+        // The rows so far on disk before fmi2Terminate: a hang there loses none.
+        let flushed = match self.recorder.as_mut() {
+            Some(r) if self.recording && self.runner.is_running() => r.flush(),
+            _ => Ok(()),
+        };
         let r = self.runner.terminate(&mut self.units);
-        self.finish(r)?;
+        self.finish(flushed.map_err(RunError::from).and(r))?;
         Ok(self.stats().clone())
     }
 

@@ -14,6 +14,9 @@ mod util;
 #[path = "corpus/bomb.rs"]
 mod bomb;
 
+#[path = "corpus/process.rs"]
+mod process;
+
 use std::path::{Path, PathBuf};
 use std::process::{Command, Stdio};
 use std::sync::OnceLock;
@@ -45,6 +48,14 @@ fn c_binaries() -> &'static Option<Vec<(&'static str, PathBuf)>> {
             "FATAL",
             "NAN",
             "SEGV",
+            // docs/reliability.md, "Signals, exits and hangs" (corpus/process.rs).
+            "EXIT0",
+            "EXIT3",
+            "HANG_DOSTEP",
+            "HANG_INSTANTIATE",
+            "HANG_TERMINATE",
+            "FORK_DIE",
+            "READ_STDIN",
         ];
         let mut out = Vec::new();
         for mode in modes {

@@ -108,6 +108,7 @@ fn oversize_total_checked_while_streaming() {
     let limits = Limits {
         max_total_bytes: 500_000,
         max_entries: 100,
+        ..Limits::default()
     };
     let e = refused(&z, &limits);
     assert!(
@@ -121,6 +122,7 @@ fn oversize_total_checked_while_streaming() {
         &Limits {
             max_total_bytes: 600_001,
             max_entries: 100,
+            ..Limits::default()
         },
     )
     .expect("fits");
@@ -142,6 +144,7 @@ fn too_many_entries() {
         &Limits {
             max_total_bytes: 1 << 20,
             max_entries: 10,
+            ..Limits::default()
         },
     );
     assert!(e.to_string().contains("20 entries"), "{e}");

@@ -275,6 +275,8 @@ pub struct FmuUnit {
     time: f64,
     warnings: u32,
     name: String,
+    /// This instance in [`crate::guard`]'s tracking of the FMI call in progress.
+    slot: usize,
     /// The library's `poisoned` flag.
     poisoned: Arc<AtomicBool>,
     // Boxed and raw: the FMU keeps these pointers until fmi2FreeInstance (leaked after Fatal).
@@ -318,7 +320,8 @@ impl FmuUnit {
         }));
         // SAFETY: all strings are NUL-terminated and kept alive in the unit; `callbacks` and
         // `env` stay valid until after fmi2FreeInstance (see Drop).
-        let c = unsafe {
+        let slot = crate::guard::register_component(component);
+        let c = crate::guard::in_call(slot, "fmi2Instantiate", 0.0, || unsafe {
             (lib.fns.fmi2Instantiate)(
                 name.as_ptr(),
                 sys::fmi2Type_fmi2CoSimulation,
@@ -328,7 +331,7 @@ impl FmuUnit {
                 0,
                 sys::fmi2Boolean::from(verbose),
             )
-        };
+        });
         if c.is_null() {
             // SAFETY: the FMU returned no instance, so it holds no pointer to these any more;
             // both came from Box::into_raw above.
@@ -354,6 +357,7 @@ impl FmuUnit {
             time: 0.0,
             warnings: 0,
             name: component.to_string(),
+            slot,
             poisoned: Arc::clone(&lib.poisoned),
             env,
             callbacks,
@@ -542,7 +546,12 @@ impl FmuUnit {
                 let mut terminated: sys::fmi2Boolean = 0;
                 self.usable("fmi2GetBooleanStatus")?;
                 // SAFETY: `c` is live; the FMU writes one fmi2Boolean.
-                let s = unsafe { get(self.c, sys::fmi2StatusKind_fmi2Terminated, &mut terminated) };
+                let s = crate::guard::in_call(
+                    self.slot,
+                    "fmi2GetBooleanStatus",
+                    self.time,
+                    || unsafe { get(self.c, sys::fmi2StatusKind_fmi2Terminated, &mut terminated) },
+                );
                 match s {
                     sys::fmi2Status_fmi2OK | sys::fmi2Status_fmi2Warning if terminated != 0 => {
                         return Ok(Stepped::Terminated {
@@ -578,7 +587,9 @@ impl FmuUnit {
         self.usable("fmi2GetRealStatus").ok()?;
         let mut t = f64::NAN;
         // SAFETY: `c` is live; the FMU writes one fmi2Real.
-        let s = unsafe { get(self.c, sys::fmi2StatusKind_fmi2LastSuccessfulTime, &mut t) };
+        let s = crate::guard::in_call(self.slot, "fmi2GetRealStatus", self.time, || unsafe {
+            get(self.c, sys::fmi2StatusKind_fmi2LastSuccessfulTime, &mut t)
+        });
         let ok = matches!(s, sys::fmi2Status_fmi2OK | sys::fmi2Status_fmi2Warning);
         (ok && t.is_finite()).then_some(t)
     }
@@ -592,7 +603,7 @@ impl Unit for FmuUnit {
         self.usable("fmi2SetupExperiment")?;
         self.time = start;
         // SAFETY: `c` is a live instance.
-        let s = unsafe {
+        let s = crate::guard::in_call(self.slot, "fmi2SetupExperiment", start, || unsafe {
             (self.fns.fmi2SetupExperiment)(
                 self.c,
                 0,
@@ -601,11 +612,16 @@ impl Unit for FmuUnit {
                 sys::fmi2Boolean::from(stop.is_some()),
                 stop.unwrap_or(0.0),
             )
-        };
+        });
         self.check("fmi2SetupExperiment", s)?;
         self.usable("fmi2EnterInitializationMode")?;
         // SAFETY: `c` is a live instance.
-        let s = unsafe { (self.fns.fmi2EnterInitializationMode)(self.c) };
+        let s = crate::guard::in_call(
+            self.slot,
+            "fmi2EnterInitializationMode",
+            self.time,
+            || unsafe { (self.fns.fmi2EnterInitializationMode)(self.c) },
+        );
         self.check("fmi2EnterInitializationMode", s)?;
         self.phase = Phase::Initializing;
         Ok(())
@@ -614,7 +630,12 @@ impl Unit for FmuUnit {
     fn exit_initialization(&mut self) -> Result<(), UnitError> {
         self.usable("fmi2ExitInitializationMode")?;
         // SAFETY: `c` is a live instance.
-        let s = unsafe { (self.fns.fmi2ExitInitializationMode)(self.c) };
+        let s = crate::guard::in_call(
+            self.slot,
+            "fmi2ExitInitializationMode",
+            self.time,
+            || unsafe { (self.fns.fmi2ExitInitializationMode)(self.c) },
+        );
         self.check("fmi2ExitInitializationMode", s)?;
         self.phase = Phase::Running;
         Ok(())
@@ -625,8 +646,9 @@ impl Unit for FmuUnit {
         self.usable(F)?;
         self.lengths(F, vrs.len(), out.len())?;
         // SAFETY: `c` is live; `vrs` and `out` both have vrs.len() elements.
-        let s =
-            unsafe { (self.fns.fmi2GetReal)(self.c, vrs.as_ptr(), vrs.len(), out.as_mut_ptr()) };
+        let s = crate::guard::in_call(self.slot, "fmi2GetReal", self.time, || unsafe {
+            (self.fns.fmi2GetReal)(self.c, vrs.as_ptr(), vrs.len(), out.as_mut_ptr())
+        });
         self.check(F, s)
     }
 
@@ -635,7 +657,9 @@ impl Unit for FmuUnit {
         self.usable(F)?;
         self.lengths(F, vrs.len(), values.len())?;
         // SAFETY: `c` is live; both slices have vrs.len() elements.
-        let s = unsafe { (self.fns.fmi2SetReal)(self.c, vrs.as_ptr(), vrs.len(), values.as_ptr()) };
+        let s = crate::guard::in_call(self.slot, "fmi2SetReal", self.time, || unsafe {
+            (self.fns.fmi2SetReal)(self.c, vrs.as_ptr(), vrs.len(), values.as_ptr())
+        });
         self.check(F, s)
     }
 
@@ -644,8 +668,9 @@ impl Unit for FmuUnit {
         self.usable(F)?;
         self.lengths(F, vrs.len(), out.len())?;
         // SAFETY: `c` is live; both slices have vrs.len() elements (fmi2Integer is i32).
-        let s =
-            unsafe { (self.fns.fmi2GetInteger)(self.c, vrs.as_ptr(), vrs.len(), out.as_mut_ptr()) };
+        let s = crate::guard::in_call(self.slot, "fmi2GetInteger", self.time, || unsafe {
+            (self.fns.fmi2GetInteger)(self.c, vrs.as_ptr(), vrs.len(), out.as_mut_ptr())
+        });
         self.check(F, s)
     }
 
@@ -654,8 +679,9 @@ impl Unit for FmuUnit {
         self.usable(F)?;
         self.lengths(F, vrs.len(), values.len())?;
         // SAFETY: `c` is live; both slices have vrs.len() elements.
-        let s =
-            unsafe { (self.fns.fmi2SetInteger)(self.c, vrs.as_ptr(), vrs.len(), values.as_ptr()) };
+        let s = crate::guard::in_call(self.slot, "fmi2SetInteger", self.time, || unsafe {
+            (self.fns.fmi2SetInteger)(self.c, vrs.as_ptr(), vrs.len(), values.as_ptr())
+        });
         self.check(F, s)
     }
 
@@ -666,8 +692,9 @@ impl Unit for FmuUnit {
         let mut buf = [0 as sys::fmi2Boolean; BOOL_CHUNK];
         for (v, o) in vrs.chunks(BOOL_CHUNK).zip(out.chunks_mut(BOOL_CHUNK)) {
             // SAFETY: `c` is live; `v` has v.len() <= BOOL_CHUNK elements, `buf` has room.
-            let s =
-                unsafe { (self.fns.fmi2GetBoolean)(self.c, v.as_ptr(), v.len(), buf.as_mut_ptr()) };
+            let s = crate::guard::in_call(self.slot, "fmi2GetBoolean", self.time, || unsafe {
+                (self.fns.fmi2GetBoolean)(self.c, v.as_ptr(), v.len(), buf.as_mut_ptr())
+            });
             self.check(F, s)?;
             for (o, &b) in o.iter_mut().zip(&buf) {
                 *o = b != 0;
@@ -686,7 +713,9 @@ impl Unit for FmuUnit {
                 *b = sys::fmi2Boolean::from(*x);
             }
             // SAFETY: `c` is live; `v` has v.len() elements and `buf` at least as many.
-            let s = unsafe { (self.fns.fmi2SetBoolean)(self.c, v.as_ptr(), v.len(), buf.as_ptr()) };
+            let s = crate::guard::in_call(self.slot, "fmi2SetBoolean", self.time, || unsafe {
+                (self.fns.fmi2SetBoolean)(self.c, v.as_ptr(), v.len(), buf.as_ptr())
+            });
             self.check(F, s)?;
         }
         Ok(())
@@ -710,7 +739,9 @@ impl Unit for FmuUnit {
             })?;
         let ptrs: Vec<sys::fmi2String> = owned.iter().map(|s| s.as_ptr()).collect();
         // SAFETY: `c` is a live instance; both arrays have vrs.len() elements and outlive the call.
-        let s = unsafe { (self.fns.fmi2SetString)(self.c, vrs.as_ptr(), vrs.len(), ptrs.as_ptr()) };
+        let s = crate::guard::in_call(self.slot, "fmi2SetString", self.time, || unsafe {
+            (self.fns.fmi2SetString)(self.c, vrs.as_ptr(), vrs.len(), ptrs.as_ptr())
+        });
         self.check(F, s)
     }
 
@@ -729,7 +760,9 @@ impl Unit for FmuUnit {
         };
         let mut ptrs: Vec<sys::fmi2String> = vec![std::ptr::null(); vrs.len()];
         // SAFETY: `c` is live; `vrs` and `ptrs` both have vrs.len() elements.
-        let s = unsafe { get(self.c, vrs.as_ptr(), vrs.len(), ptrs.as_mut_ptr()) };
+        let s = crate::guard::in_call(self.slot, "fmi2GetString", self.time, || unsafe {
+            get(self.c, vrs.as_ptr(), vrs.len(), ptrs.as_mut_ptr())
+        });
         self.check(F, s)?;
         for ((o, &p), &vr) in out.iter_mut().zip(&ptrs).zip(vrs) {
             if p.is_null() {
@@ -751,7 +784,9 @@ impl Unit for FmuUnit {
         self.usable(F)?;
         self.time = t;
         // SAFETY: `c` is a live instance.
-        let s = unsafe { (self.fns.fmi2DoStep)(self.c, t, h, 1) };
+        let s = crate::guard::in_call(self.slot, "fmi2DoStep", self.time, || unsafe {
+            (self.fns.fmi2DoStep)(self.c, t, h, 1)
+        });
         if s == sys::fmi2Status_fmi2Discard {
             return self.discarded();
         }
@@ -767,7 +802,9 @@ impl Unit for FmuUnit {
             return Ok(());
         }
         // SAFETY: `c` is a live instance.
-        let s = unsafe { (self.fns.fmi2Terminate)(self.c) };
+        let s = crate::guard::in_call(self.slot, "fmi2Terminate", self.time, || unsafe {
+            (self.fns.fmi2Terminate)(self.c)
+        });
         self.check("fmi2Terminate", s)?;
         self.phase = Phase::Terminated;
         Ok(())
@@ -783,7 +820,8 @@ impl Drop for FmuUnit {
         // SAFETY: `c` is live and freed exactly once; afterwards the FMU holds no pointer to
         // `callbacks` or `env`, which came from Box::into_raw in `instantiate`.
         unsafe {
-            (self.fns.fmi2FreeInstance)(self.c);
+            let (free, c) = (self.fns.fmi2FreeInstance, self.c);
+            crate::guard::in_call(self.slot, "fmi2FreeInstance", self.time, || free(c));
             drop(Box::from_raw(self.callbacks));
             drop(Box::from_raw(self.env));
         }

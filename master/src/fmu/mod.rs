@@ -95,7 +95,22 @@ pub struct Fmu {
     pub path: PathBuf,
     /// Its model description.
     pub model: ModelDescription,
-    dir: TempDir,
+    dir: Folder,
+}
+
+/// Where an FMU is extracted: a folder of its own, or one another process made (`--isolate`).
+enum Folder {
+    Own(TempDir),
+    Shared(PathBuf),
+}
+
+impl Folder {
+    fn path(&self) -> &Path {
+        match self {
+            Folder::Own(d) => d.path(),
+            Folder::Shared(p) => p,
+        }
+    }
 }
 
 impl std::fmt::Debug for Fmu {
@@ -113,6 +128,16 @@ impl Fmu {
     /// platform is present (without loading it).
     pub fn open(path: &Path, limits: &Limits) -> Result<Self, FmuError> {
         let dir = archive::extract(path, limits)?;
+        Self::from_folder(path, Folder::Own(dir))
+    }
+
+    /// [`Self::open`] of an FMU already extracted to `dir` (by the mrsim process that hosts
+    /// this one under `--isolate`); the folder is not removed here.
+    pub fn open_extracted(path: &Path, dir: &Path) -> Result<Self, FmuError> {
+        Self::from_folder(path, Folder::Shared(dir.to_path_buf()))
+    }
+
+    fn from_folder(path: &Path, dir: Folder) -> Result<Self, FmuError> {
         let md_path = model_description::path_in(dir.path());
         if !md_path.is_file() {
             return Err(ModelDescriptionError::Invalid {

@@ -4,12 +4,22 @@
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
+#include <stdio.h>
+#include <unistd.h>
 typedef struct { const fmi2CallbackFunctions *cb; char name[64]; double t, u; int n; } Inst;
 #define LOG(i, st, cat, ...) (i)->cb->logger((i)->cb->componentEnvironment, (i)->name, st, cat, __VA_ARGS__)
 #define LATE(t) ((t) >= 0.3 - 1e-9)
 
 fmi2Component fmi2Instantiate(fmi2String name, fmi2Type type, fmi2String guid, fmi2String res,
                               const fmi2CallbackFunctions *cb, fmi2Boolean vis, fmi2Boolean log) {
+#ifdef MODE_HANG_INSTANTIATE
+  for (;;) sleep(1);
+#endif
+#ifdef MODE_READ_STDIN
+  /* Reads stdin as a careless FMU might: it must not see (or eat) mrsim's protocol. */
+  char buf[64];
+  if (read(0, buf, sizeof buf) > 0) return NULL;
+#endif
 #ifdef MODE_NULL_INSTANCE
   cb->logger(cb->componentEnvironment, name, fmi2Error, "logStatusError", "no licence for %s", name);
   return NULL;
@@ -26,7 +36,12 @@ fmi2Status fmi2SetupExperiment(fmi2Component c, fmi2Boolean a, double b, double 
 }
 fmi2Status fmi2EnterInitializationMode(fmi2Component c) { return fmi2OK; }
 fmi2Status fmi2ExitInitializationMode(fmi2Component c) { return fmi2OK; }
-fmi2Status fmi2Terminate(fmi2Component c) { return fmi2OK; }
+fmi2Status fmi2Terminate(fmi2Component c) {
+#ifdef MODE_HANG_TERMINATE
+  for (;;) sleep(1);
+#endif
+  return fmi2OK;
+}
 fmi2Status fmi2Reset(fmi2Component c) { return fmi2OK; }
 fmi2Status fmi2GetReal(fmi2Component c, const fmi2ValueReference *vr, size_t n, double *v) {
   Inst *i = c;
@@ -73,6 +88,21 @@ fmi2Status fmi2DoStep(fmi2Component c, double t, double h, fmi2Boolean no) {
 #elif defined(MODE_SEGV)
     volatile int *p = NULL;
     *p = 1;
+#elif defined(MODE_EXIT0)
+    exit(0);
+#elif defined(MODE_EXIT3)
+    exit(3);
+#elif defined(MODE_HANG_DOSTEP)
+    for (;;) sleep(1);
+#elif defined(MODE_FORK_DIE)
+    /* A grandchild keeps every inherited descriptor open for a minute; its pid goes to
+     * $MRSIM_TEST_PIDFILE so the test can tell mrsim did not wait for it, then kill it. */
+    pid_t pid = fork();
+    if (pid == 0) { sleep(60); _exit(0); }
+    const char *pf = getenv("MRSIM_TEST_PIDFILE");
+    FILE *f = pf ? fopen(pf, "w") : NULL;
+    if (f) { fprintf(f, "%d\n", (int)pid); fclose(f); }
+    _exit(5);
 #endif
   }
   i->t = t + h;
