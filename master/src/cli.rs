@@ -302,6 +302,14 @@ fn interrupted(signal: i32, e: &Error, file: &Path, out: &Path) -> Failure {
             source: crate::runner::RunError::Interrupted { time, .. },
             ..
         } => format!(" at t = {time} s"),
+        // A call the signal cut short (an --isolate host that did not answer).
+        Error::Run {
+            source: crate::runner::RunError::Unit(u),
+            ..
+        } => format!(
+            " in {} of component `{}` at t = {} s",
+            u.function, u.component, u.time
+        ),
         _ => String::new(),
     };
     Failure {

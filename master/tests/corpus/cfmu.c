@@ -93,6 +93,10 @@ fmi2Status fmi2DoStep(fmi2Component c, double t, double h, fmi2Boolean no) {
 #elif defined(MODE_EXIT3)
     exit(3);
 #elif defined(MODE_HANG_DOSTEP)
+    /* $MRSIM_TEST_MARKER, when set, is created once the hang has begun. */
+    const char *mark = getenv("MRSIM_TEST_MARKER");
+    FILE *m = mark ? fopen(mark, "w") : NULL;
+    if (m) fclose(m);
     for (;;) sleep(1);
 #elif defined(MODE_FORK_DIE)
     /* A grandchild keeps every inherited descriptor open for a minute; its pid goes to

@@ -534,3 +534,50 @@ fn hanging_calls_time_out() {
     }
     assert_none(p);
 }
+
+/// Class 4 with a call that never returns: SIGTERM once fmi2DoStep hangs at 0.3 s (no
+/// `--call-timeout`). The runner never reaches its safe point; in-process the watchdog flushes
+/// and exits 143 after 2 s, under `--isolate` the host is killed after 2 s and the run stops.
+/// Both: one line naming the signal, rows through 0.3 s, TMPDIR empty, no host left.
+#[test]
+fn signal_during_a_hanging_call() {
+    let root = tempfile::tempdir().expect("root");
+    let mut p = Vec::new();
+    for isolate in [false, true] {
+        let label = format!("hang-term{}", if isolate { "-isolate" } else { "" });
+        let (dir, tmp) = folders(root.path(), &label);
+        let Some(mut args) = c_case(&dir, "HANG_DOSTEP") else {
+            return;
+        };
+        let csv = dir.join("out.csv");
+        args.extend(["--out".into(), s(&csv)]);
+        if isolate {
+            args.push("--isolate".into());
+        }
+        let marker = dir.join("hanging");
+        let env = [("MRSIM_TEST_MARKER", s(&marker))];
+        let child = launch(&args, &dir, &tmp, &env, Stdio::null());
+        let t0 = Instant::now();
+        while !marker.exists() {
+            assert!(t0.elapsed() < CASE_LIMIT, "{label}: the FMU never hung");
+            std::thread::sleep(Duration::from_millis(10));
+        }
+        let pid = i32::try_from(child.id()).expect("pid");
+        // SAFETY: a signal to our own child.
+        assert_eq!(unsafe { libc::kill(pid, libc::SIGTERM) }, 0);
+        let expect = Expect {
+            code: 143,
+            words: &["system.ssd", "interrupted by SIGTERM", "out.csv"],
+            csv: Some(Until::Through(0.3)),
+        };
+        match wait(child, &dir) {
+            Ok(o) => p.extend(
+                problems(&o, &expect, &csv, &tmp)
+                    .into_iter()
+                    .map(|e| format!("{label}: {e}\n    stderr: {}", o.stderr.trim_end())),
+            ),
+            Err(e) => p.push(format!("{label}: {e}")),
+        }
+    }
+    assert_none(p);
+}
