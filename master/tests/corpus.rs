@@ -135,22 +135,10 @@ fn run_args(file: &Path) -> Vec<String> {
     vec!["run".into(), s(file)]
 }
 
-/// target/fmus/NAME.fmu, or a failure telling how to build it.
+/// NAME.fmu, packaged when missing or stale (fmu_packaging::testing), or a failure saying
+/// why not.
 fn built_fmu(name: &str) -> Result<PathBuf, Need> {
-    let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("..");
-    let mut dirs: Vec<PathBuf> = Vec::new();
-    if let Some(d) = std::env::var_os("MRSIM_TEST_FMUS") {
-        dirs.push(d.into());
-    }
-    dirs.push(root.join("target/fmus"));
-    dirs.iter()
-        .map(|d| d.join(format!("{name}.fmu")))
-        .find(|p| p.is_file())
-        .ok_or_else(|| {
-            Need::Fail(format!(
-                "{name}.fmu not found in {dirs:?}: run `cargo xtask fmus` first"
-            ))
-        })
+    fmu_packaging::testing::try_fmu(name).map_err(Need::Fail)
 }
 
 /// A copy of first_order.fmu as `dir/fo.fmu`.
@@ -1084,15 +1072,7 @@ fn mutated_ssds_do_not_panic() {
 /// folder, which must outlive their start; results equal the in-process run, byte for byte.
 #[test]
 fn isolate_runs_an_ssp_like_in_process() {
-    let ssp = match built_fmu("first_order") {
-        Ok(p) => p.with_file_name("observers.ssp"),
-        Err(Need::Fail(why) | Need::Skip(why)) => panic!("{why}"),
-    };
-    assert!(
-        ssp.is_file(),
-        "{} missing: run `cargo xtask fmus` first",
-        ssp.display()
-    );
+    let ssp = fmu_packaging::testing::system("observers");
     let root = tempfile::tempdir().expect("root");
     let mut csvs = Vec::new();
     for (n, extra) in [None, Some("--isolate")].into_iter().enumerate() {

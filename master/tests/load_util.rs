@@ -104,19 +104,9 @@ pub fn fake_fmu(dir: &Path, file: &str, model_identifier: &str, md_xml: &str) ->
     p
 }
 
-/// target/fmus/first_order.fmu, built by `cargo xtask fmus`.
+/// first_order.fmu, packaged (see [`packaged_fmu`]).
 pub fn first_order_fmu() -> PathBuf {
-    let root = Path::new(env!("CARGO_MANIFEST_DIR"))
-        .parent()
-        .expect("workspace root")
-        .to_path_buf();
-    let p = root.join("target/fmus/first_order.fmu");
-    assert!(
-        p.is_file(),
-        "{} is missing: run `cargo xtask fmus` first",
-        p.display()
-    );
-    p
+    packaged_fmu("first_order")
 }
 
 /// An .ssd with these components (name, source, annotations xml) and connections
@@ -167,27 +157,10 @@ pub fn osp_hint(value: &str) -> String {
     )
 }
 
-/// A packaged FMU (`cargo xtask fmus`): in $MRSIM_TEST_FMUS, $CARGO_TARGET_DIR/fmus or
-/// target/fmus, or a panic telling how to make it.
+/// A packaged FMU: built and packaged when missing or stale (in $MRSIM_TEST_FMUS when set,
+/// else <target dir>/test-fmus; fmu_packaging::testing), or a panic saying why not.
 pub fn packaged_fmu(name: &str) -> PathBuf {
-    let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("..");
-    let mut dirs: Vec<PathBuf> = Vec::new();
-    if let Some(d) = std::env::var_os("MRSIM_TEST_FMUS") {
-        dirs.push(d.into());
-    }
-    if let Some(t) = std::env::var_os("CARGO_TARGET_DIR") {
-        dirs.push(PathBuf::from(t).join("fmus"));
-    }
-    dirs.push(root.join("target/fmus"));
-    dirs.iter()
-        .map(|d| d.join(format!("{name}.fmu")))
-        .find(|p| p.is_file())
-        .unwrap_or_else(|| {
-            panic!(
-                "{name}.fmu not found in {dirs:?}: run `cargo xtask fmus` first \
-                 (or set MRSIM_TEST_FMUS to the folder holding it)"
-            )
-        })
+    fmu_packaging::testing::fmu(name)
 }
 
 /// Runs the mrsim binary in `dir` with `args`.

@@ -1,5 +1,5 @@
 //! `mrsim` on whole systems of first_order FMUs that each test writes as an .ssd beside a copy
-//! of `target/fmus/first_order.fmu` (built by `cargo xtask fmus`). The built binary is run
+//! of the packaged first_order.fmu (`util::packaged_fmu`). The built binary is run
 //! as a user would run it: exit codes, stderr, the CSV on disk.
 //!
 //! first_order: y' = (u - y)/T_c, exact over each step with u held:

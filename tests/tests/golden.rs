@@ -43,15 +43,14 @@ fn golden_file() -> PathBuf {
 
 /// Runs one demo system through the CLI and returns the SHA-256 of its CSV, in hex.
 fn digest(system: &str, stop: &str, interval: &str, signals: &str) -> String {
-    common::fmu_path("delta_robot");
-    let root = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("..");
-    let ssd = root.join(format!("fmus/systems/{system}.ssd"));
+    // The .ssp `cargo xtask demo` runs: fmus/systems/<system>.ssd with its FMUs.
+    let ssp = common::system_path(system);
     let dir = tempfile::tempdir().expect("temp dir");
     let csv = dir.path().join(format!("{system}.csv"));
     let args = [
         "mrsim",
         "run",
-        ssd.to_str().expect("utf-8 path"),
+        ssp.to_str().expect("utf-8 path"),
         "--stop",
         stop,
         "--output-interval",

@@ -14,11 +14,9 @@ use mrsim::schedule::Algorithm;
 use mrsim::simulate::{SimulateOptions, simulate as cosimulate};
 use nalgebra::Vector3;
 
-/// fmus/systems/<name>.ssd; its FMUs must have been packaged (`cargo xtask fmus`).
+/// fmus/systems/<name>.ssd, packaged with its FMUs as <name>.ssp.
 fn system(name: &str) -> PathBuf {
-    // The .ssd names its FMUs in target/fmus/: fail with the packaging hint if one is missing.
-    common::fmu_path("delta_robot");
-    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join(format!("../fmus/systems/{name}.ssd"))
+    common::system_path(name)
 }
 
 fn run(

@@ -18,41 +18,11 @@ use std::process::Command;
 use anyhow::{Context, Result, bail};
 
 use crate::util::{exec, probe};
+use fmu_packaging::is_newer;
+
 use crate::{Ctx, SetupError, fmus::FmuCrate, setup};
 
-/// One platform of the shipped .fmu files.
-pub struct Platform {
-    /// The folder under binaries/ (FMI 2.0.5, FMU distribution; docs/platforms.md).
-    pub folder: &'static str,
-    /// The Rust target triple.
-    pub triple: &'static str,
-    /// The C compiler that links the cdylib and compiles fmi-sys's logger.c.
-    pub cc: &'static str,
-    /// Whether the library is an ELF (Linux) or a PE DLL (Windows).
-    pub windows: bool,
-}
-
-pub const LINUX64: Platform = Platform {
-    folder: "linux64",
-    triple: "x86_64-unknown-linux-gnu",
-    cc: "gcc",
-    windows: false,
-};
-pub const WIN64: Platform = Platform {
-    folder: "win64",
-    triple: "x86_64-pc-windows-gnu",
-    cc: "x86_64-w64-mingw32-gcc",
-    windows: true,
-};
-pub const AARCH64_LINUX: Platform = Platform {
-    folder: "aarch64-linux",
-    triple: "aarch64-unknown-linux-gnu",
-    cc: "aarch64-linux-gnu-gcc",
-    windows: false,
-};
-
-/// Every platform an .fmu ships, in the order they are built and reported.
-pub const PLATFORMS: [&Platform; 3] = [&LINUX64, &WIN64, &AARCH64_LINUX];
+pub use fmu_packaging::platform::{PLATFORMS, Platform};
 
 /// Debian's Rust toolchain: the only one here that can build std for other targets.
 const CARGO: &str = "/usr/bin/cargo";
@@ -67,43 +37,34 @@ pub const PROFILE: &str = "fmu";
 /// still caught and reported (fmu-kit's catch_unwind); only RUST_BACKTRACE prints no names.
 const STD_FEATURES: &str = "panic-unwind";
 
-impl Platform {
-    /// The library file name: lib<id>.so or <id>.dll.
-    pub fn library(&self, id: &str) -> String {
-        if self.windows {
-            format!("{id}.dll")
-        } else {
-            format!("lib{id}.so")
-        }
-    }
-
-    /// The binary's path inside the .fmu: binaries/<folder>/<id>.<so|dll>.
-    pub fn fmu_entry(&self, id: &str) -> String {
-        let ext = if self.windows { "dll" } else { "so" };
-        format!("binaries/{}/{id}.{ext}", self.folder)
-    }
-
+/// Where the cross build of a platform puts things.
+pub trait CrossBuild {
     /// Where the cross build leaves the library of `id`.
-    pub fn built(&self, ctx: &Ctx, id: &str) -> PathBuf {
+    fn built(&self, ctx: &Ctx, id: &str) -> PathBuf;
+    /// target/cross/<folder>: Debian's cargo builds here, never in target/{debug,release}.
+    fn target_dir(&self, ctx: &Ctx) -> PathBuf;
+}
+
+impl CrossBuild for Platform {
+    fn built(&self, ctx: &Ctx, id: &str) -> PathBuf {
         self.target_dir(ctx)
             .join(self.triple)
             .join(PROFILE)
             .join(self.library(id))
     }
 
-    /// The triple as cargo's and cc's environment variables spell it.
-    fn env(&self) -> (String, String) {
-        let upper = self.triple.to_uppercase().replace('-', "_");
-        (upper, self.triple.replace('-', "_"))
-    }
-
-    /// target/cross/<folder>: Debian's cargo builds here, never in target/{debug,release}.
     /// One target dir per platform: the linux64 link flags (RUSTFLAGS for the host's own
     /// triple) also reach the host's build scripts and proc macros, so in a shared dir each
     /// platform's build would invalidate the others' and rebuild std and every crate.
-    pub fn target_dir(&self, ctx: &Ctx) -> PathBuf {
+    fn target_dir(&self, ctx: &Ctx) -> PathBuf {
         ctx.target().join("cross").join(self.folder)
     }
+}
+
+/// The triple as cargo's and cc's environment variables spell it.
+fn env_names(p: &Platform) -> (String, String) {
+    let upper = p.triple.to_uppercase().replace('-', "_");
+    (upper, p.triple.replace('-', "_"))
 }
 
 /// What a task needs from the machine beyond setup::check.
@@ -284,7 +245,7 @@ pub fn build(ctx: &Ctx, p: &Platform, crates: &[FmuCrate]) -> Result<()> {
     let step = |what: &str| format!("{}: {what}", p.folder);
     let dir = p.target_dir(ctx);
     fs::create_dir_all(&dir).with_context(|| step(&format!("cannot create {}", ctx.show(&dir))))?;
-    let (upper, lower) = p.env();
+    let (upper, lower) = env_names(p);
     let mut cmd = Command::new(CARGO);
     cmd.current_dir(&ctx.root);
     // rustup's settings must not leak into Debian's cargo (`cargo xtask` runs under rustup).
@@ -376,12 +337,6 @@ fn glibc_compat(ctx: &Ctx, p: &Platform) -> Result<PathBuf> {
     Ok(obj)
 }
 
-/// True when `a` exists and is at least as new as `b`.
-pub fn is_newer(a: &Path, b: &Path) -> bool {
-    let mtime = |p: &Path| fs::metadata(p).and_then(|m| m.modified()).ok();
-    matches!((mtime(a), mtime(b)), (Some(a), Some(b)) if a >= b)
-}
-
 /// libclang's own headers (stddef.h, mm_malloc.h, ...): /usr/lib/llvm-N/lib/clang/V/include,
 /// the newest when there are several.
 fn clang_builtin_headers() -> Option<PathBuf> {
@@ -414,6 +369,7 @@ fn version_key(p: &Path) -> Vec<u64> {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use fmu_packaging::platform::{AARCH64_LINUX, WIN64};
 
     #[test]
     fn versions() {
@@ -433,18 +389,13 @@ mod tests {
 
     #[test]
     fn names() {
-        assert_eq!(WIN64.fmu_entry("ball"), "binaries/win64/ball.dll");
         assert_eq!(
-            AARCH64_LINUX.fmu_entry("ball"),
-            "binaries/aarch64-linux/ball.so"
-        );
-        assert_eq!(LINUX64.library("ball"), "libball.so");
-        assert_eq!(
-            WIN64.env(),
+            env_names(&WIN64),
             (
                 "X86_64_PC_WINDOWS_GNU".to_string(),
                 "x86_64_pc_windows_gnu".to_string()
             )
         );
+        assert_eq!(env_names(&AARCH64_LINUX).1, "aarch64_unknown_linux_gnu");
     }
 }

@@ -6,7 +6,6 @@ mod bench;
 mod cross;
 mod demo;
 mod fmus;
-mod meta;
 mod platforms;
 mod setup;
 mod ssp;
@@ -18,6 +17,7 @@ use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
 use anyhow::Result;
+use fmu_packaging::meta::Metadata;
 
 const USAGE: &str = "\
 usage: cargo xtask <task>
@@ -52,7 +52,7 @@ impl std::error::Error for SetupError {}
 pub struct Ctx {
     pub root: PathBuf,
     pub cargo: OsString,
-    pub meta: meta::Metadata,
+    pub meta: Metadata,
 }
 
 impl Ctx {
@@ -60,7 +60,7 @@ impl Ctx {
         let root = project_root();
         // `cargo run` tells us which cargo started us; prefer it over whatever is on PATH.
         let cargo = std::env::var_os("CARGO").unwrap_or_else(|| "cargo".into());
-        let meta = meta::Metadata::read(&cargo, &root)?;
+        let meta = Metadata::read(&cargo, &root)?;
         Ok(Ctx { root, cargo, meta })
     }
 

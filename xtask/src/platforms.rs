@@ -22,11 +22,11 @@ use std::time::{Duration, Instant};
 
 use anyhow::{Context, Result, bail};
 
-#[cfg(test)]
-use crate::cross::{AARCH64_LINUX, WIN64};
 use crate::cross::{Need, PLATFORMS, Platform, WINE64, WINESERVER};
 use crate::util::{exec, probe, shown};
 use crate::{Ctx, cross, fmus};
+#[cfg(test)]
+use fmu_packaging::platform::{AARCH64_LINUX, WIN64};
 
 /// The FMI 2.0 Co-Simulation functions every binary must export (FMI 2.0.4 §2.1 and §4.2).
 pub const FMI2_FUNCTIONS: [&str; 34] = [

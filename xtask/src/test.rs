@@ -1,7 +1,8 @@
 //! `cargo xtask test`: everything CI runs, in order, with the time each phase took.
 //!
-//! The FMUs are packaged first because the Rust integration tests and pytest load them; the
-//! platform tests come last, as they need the FMI headers of the venv's fmpy.
+//! The FMUs are packaged first because pytest loads them and the Rust integration tests are
+//! pointed at them ($MRSIM_TEST_FMUS, fmu_packaging::testing); the platform tests come last,
+//! as they need the FMI headers of the venv's fmpy.
 
 use std::path::PathBuf;
 use std::process::Command;
@@ -27,10 +28,12 @@ pub fn run(ctx: &Ctx) -> Result<()> {
         phase("cross toolchain", &mut || cross::require(Need::Test))?;
         phase("fmus", &mut || build(ctx))?;
         phase("cargo test", &mut || {
-            exec(with_env(
-                ctx,
-                Command::new(&ctx.cargo).args(["test", "--workspace"]),
-            ))
+            // On the three-platform FMUs just packaged, as shipped; without the variable the
+            // tests would build and package native copies of their own (target/test-fmus).
+            exec(
+                with_env(ctx, Command::new(&ctx.cargo).args(["test", "--workspace"]))
+                    .env(fmu_packaging::testing::DIR_VARIABLE, ctx.fmu_dir()),
+            )
         })?;
         phase("venv", &mut || setup::venv(ctx).map(|p| python = p))?;
         phase("pytest", &mut || {

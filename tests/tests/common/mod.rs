@@ -1,4 +1,4 @@
-//! Helpers shared by the integration tests: where the packaged FMUs are, and a `log` backend
+//! Helpers shared by the integration tests: the packaged FMUs and systems, and a `log` backend
 //! that captures what FMUs report through the `fmi` crate's logger callback.
 
 #![allow(dead_code)]
@@ -6,17 +6,15 @@
 use std::path::PathBuf;
 use std::sync::{Mutex, Once};
 
-/// `target/fmus/<name>.fmu`, or a panic telling how to build it.
+/// `<name>.fmu`, packaged (built first when missing or stale; fmu_packaging::testing says
+/// where), or a panic saying why not.
 pub fn fmu_path(name: &str) -> PathBuf {
-    let p = PathBuf::from(env!("CARGO_MANIFEST_DIR"))
-        .join("../target/fmus")
-        .join(format!("{name}.fmu"));
-    assert!(
-        p.is_file(),
-        "{} is missing: run `cargo xtask fmus` first",
-        p.display()
-    );
-    p
+    fmu_packaging::testing::fmu(name)
+}
+
+/// `<name>.ssp`: fmus/systems/<name>.ssd packaged with its FMUs, like [`fmu_path`].
+pub fn system_path(name: &str) -> PathBuf {
+    fmu_packaging::testing::system(name)
 }
 
 /// One message an FMU logged: (instance name, level, text).
