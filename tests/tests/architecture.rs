@@ -87,8 +87,8 @@ fn is_fmu_crate(meta: &Metadata, p: &Package) -> bool {
     p.dir().starts_with(meta.root.join("fmus")) && p.target_of_crate_type("cdylib").is_some()
 }
 
-/// The role of every member, or the members the table does not know.
-fn roles(meta: &Metadata) -> Result<Vec<(&Package, Role)>, Vec<String>> {
+/// The role of every member the table knows, and a message for each one it does not.
+fn roles(meta: &Metadata) -> (Vec<(&Package, Role)>, Vec<String>) {
     let mut known = Vec::new();
     let mut unknown = Vec::new();
     for p in &meta.packages {
@@ -106,18 +106,14 @@ fn roles(meta: &Metadata) -> Result<Vec<(&Package, Role)>, Vec<String>> {
             ));
         }
     }
-    if unknown.is_empty() {
-        Ok(known)
-    } else {
-        Err(unknown)
-    }
+    (known, unknown)
 }
 
 #[test]
 fn every_member_is_classified() {
-    if let Err(unknown) = roles(&metadata()) {
-        panic!("{}", unknown.join("\n"));
-    }
+    let meta = metadata();
+    let (_, unknown) = roles(&meta);
+    assert!(unknown.is_empty(), "{}", unknown.join("\n"));
 }
 
 #[test]
@@ -140,7 +136,8 @@ fn every_classified_crate_is_a_member() {
 #[test]
 fn dependencies_point_down_the_layers() {
     let meta = metadata();
-    let roles = roles(&meta).unwrap_or_else(|unknown| panic!("{}", unknown.join("\n")));
+    // Unclassified members are every_member_is_classified's to report.
+    let (roles, _) = roles(&meta);
     let role_of = |name: &str| roles.iter().find(|(p, _)| p.name == name).map(|r| r.1);
     let mut broken = String::new();
     for (p, role) in &roles {
