@@ -6,9 +6,10 @@
 //!   target/fmus, so its `cargo test` phase runs on the three-platform FMUs it just shipped.
 //! - otherwise `<target dir>/test-fmus` (the target dir of `cargo metadata`: CARGO_TARGET_DIR,
 //!   `build.target-dir`, or target/): the FMU crates are built for this machine only
-//!   (`cargo build --release --lib`, linux64) and packaged there, an .fmu when it is missing or
-//!   older than its library, an .ssp when it is missing or older than its .ssd or one of its
-//!   FMUs. target/fmus, what `cargo xtask fmus` ships, is never written.
+//!   (`cargo build --release --lib`: binaries/linux64 on this machine) and packaged there, an
+//!   .fmu when it is missing or older than its library, an .ssp when it is missing or older
+//!   than its .ssd or one of its FMUs. target/fmus, what `cargo xtask fmus` ships, is never
+//!   written.
 //!
 //! The work is done once per process (a `OnceLock`: parallel tests of one binary wait for one
 //! build). Test binaries running at the same time cannot corrupt each other: cargo's lock
@@ -24,10 +25,17 @@ use std::sync::OnceLock;
 
 use anyhow::{Context, Result, bail};
 
+use crate::is_newer;
 use crate::meta::Metadata;
-use crate::platform::LINUX64;
+use crate::platform::{AARCH64_LINUX, LINUX64, Platform};
 use crate::ssp::{self, System};
-use crate::{fmu as package, is_newer};
+
+/// The platform the tests run on, whose binaries they package (Linux only, like the rest).
+const NATIVE: &Platform = if cfg!(target_arch = "aarch64") {
+    &AARCH64_LINUX
+} else {
+    &LINUX64
+};
 
 /// The variable naming a folder of already packaged FMUs and systems to test instead.
 pub const DIR_VARIABLE: &str = "MRSIM_TEST_FMUS";
@@ -116,13 +124,13 @@ fn prepare() -> Result<PathBuf> {
 
     fs::create_dir_all(&dir).with_context(|| format!("cannot create {}", dir.display()))?;
     for c in &crates {
-        let so = release.join(LINUX64.library(&c.id));
+        let so = release.join(NATIVE.library(&c.id));
         let out = dir.join(format!("{}.fmu", c.id));
         if is_newer(&out, &so) {
             continue;
         }
         let binary = fs::read(&so).with_context(|| format!("cannot read {}", so.display()))?;
-        package::package(&out, &c.id, vec![(LINUX64.fmu_entry(&c.id), binary)], &so)
+        crate::fmu::package(&out, &c.id, vec![(NATIVE.fmu_entry(&c.id), binary)], &so)
             .with_context(|| format!("packaging {} failed", out.display()))?;
     }
     let ids: Vec<&str> = crates.iter().map(|c| c.id.as_str()).collect();
