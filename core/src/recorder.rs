@@ -9,6 +9,7 @@
 //! out). In the CSV a String field is quoted per RFC 4180 when it holds a comma, a quote, CR or
 //! LF, with quotes doubled.
 
+use std::collections::{HashMap, HashSet};
 use std::fmt::Write as _;
 use std::fs::File;
 use std::io::{BufWriter, Write};
@@ -119,9 +120,11 @@ pub fn select_signals(system: &System, patterns: &[String]) -> Result<Vec<Signal
             .enumerate()
             .flat_map(|(ci, c)| (0..c.outputs.len()).map(move |oi| (ci, Source::Output(oi))))
     };
+    // Names already selected: a set, so selecting n signals is O(n), not O(n^2).
     let mut out: Vec<Signal> = Vec::new();
-    let push = |s: Signal, out: &mut Vec<Signal>| {
-        if !out.iter().any(|o| o.name == s.name) {
+    let mut taken: HashSet<String> = HashSet::new();
+    let mut push = |s: Signal, out: &mut Vec<Signal>| {
+        if taken.insert(s.name.clone()) {
             out.push(s);
         }
     };
@@ -134,6 +137,7 @@ pub fn select_signals(system: &System, patterns: &[String]) -> Result<Vec<Signal
         }
         return Ok(out);
     }
+    let mut exact: Option<HashMap<String, (usize, Source)>> = None;
     for pat in patterns {
         let pat = pat.trim();
         if pat.contains('*') {
@@ -150,20 +154,38 @@ pub fn select_signals(system: &System, patterns: &[String]) -> Result<Vec<Signal
             }
             continue;
         }
-        let found = system.components.iter().enumerate().find_map(|(ci, c)| {
-            let var = pat.strip_prefix(c.name.as_str())?.strip_prefix('.')?;
-            if let Some(oi) = c.outputs.iter().position(|p| p.name == var) {
-                return Some(signal(system, ci, Source::Output(oi)));
-            }
-            let ii = c.inputs.iter().position(|p| p.name == var)?;
-            Some(signal(system, ci, Source::Input(ii)))
-        });
+        let by_name = exact.get_or_insert_with(|| name_index(system));
+        let found = by_name.get(pat).map(|&(ci, src)| signal(system, ci, src));
         match found {
             Some(s) => push(s, &mut out),
             None => return Err(RecordError::NoMatch(pat.to_string())),
         }
     }
     Ok(out)
+}
+
+/// `comp.var` -> where it is, for every output and input; on a clash (names with dots) the
+/// first component wins, its output before its input, as the linear search did.
+fn name_index(system: &System) -> HashMap<String, (usize, Source)> {
+    let mut index = HashMap::new();
+    for (ci, c) in system.components.iter().enumerate() {
+        let outputs = c
+            .outputs
+            .iter()
+            .enumerate()
+            .map(|(i, p)| (p, Source::Output(i)));
+        let inputs = c
+            .inputs
+            .iter()
+            .enumerate()
+            .map(|(i, p)| (p, Source::Input(i)));
+        for (p, src) in outputs.chain(inputs) {
+            index
+                .entry(format!("{}.{}", c.name, p.name))
+                .or_insert((ci, src));
+        }
+    }
+    index
 }
 
 /// `comp.var` of every String output: what the default selection (no patterns) leaves out.

@@ -76,7 +76,15 @@ pub fn extract(archive: &Path, limits: &Limits) -> Result<TempDir, ArchiveError>
         path: archive.to_path_buf(),
         source,
     };
-    let file = File::open(archive).map_err(io_err)?;
+    let mut file = crate::input::open_regular(archive).map_err(|e| match e {
+        crate::input::InputError::Io(source) => io_err(source),
+        other => ArchiveError::Zip {
+            archive: archive.to_path_buf(),
+            entry: None,
+            message: other.to_string(),
+        },
+    })?;
+    let declared = declared_entries(&mut file).map_err(io_err)?;
     let mut zip = zip::ZipArchive::new(file).map_err(|e| ArchiveError::Zip {
         archive: archive.to_path_buf(),
         entry: None,
@@ -92,6 +100,7 @@ pub fn extract(archive: &Path, limits: &Limits) -> Result<TempDir, ArchiveError>
             ),
         });
     }
+    refuse_duplicate_names(archive, declared, zip.len())?;
     let dir = tempfile::Builder::new()
         .prefix("mrsim-")
         .tempdir()
@@ -157,6 +166,47 @@ pub fn extract(archive: &Path, limits: &Limits) -> Result<TempDir, ArchiveError>
         remaining -= copied;
     }
     Ok(dir)
+}
+
+/// The zip crate indexes entries by name, so of two entries with the same name only the last
+/// is seen: compare its count with the central directory's own.
+fn refuse_duplicate_names(
+    archive: &Path,
+    declared: Option<u64>,
+    seen: usize,
+) -> Result<(), ArchiveError> {
+    match declared {
+        Some(n) if n != seen as u64 => Err(ArchiveError::UnsafeEntry {
+            archive: archive.to_path_buf(),
+            entry: "(central directory)".into(),
+            reason: format!(
+                "duplicate entry names: the central directory lists {n} entries but only {seen} \
+                 distinct names"
+            ),
+        }),
+        _ => Ok(()),
+    }
+}
+
+/// The entry count of the end-of-central-directory record (None when absent or zip64, where
+/// the zip reader's own checks apply). The file position is left at the start.
+fn declared_entries(file: &mut File) -> io::Result<Option<u64>> {
+    use std::io::{Seek, SeekFrom};
+    const EOCD: [u8; 4] = [0x50, 0x4b, 0x05, 0x06];
+    let len = file.metadata()?.len();
+    let tail_len = len.min(22 + 65_535);
+    file.seek(SeekFrom::Start(len - tail_len))?;
+    let mut tail = Vec::with_capacity(tail_len as usize);
+    (&mut *file).take(tail_len).read_to_end(&mut tail)?;
+    file.seek(SeekFrom::Start(0))?;
+    let Some(at) = (0..tail.len().saturating_sub(21))
+        .rev()
+        .find(|&i| tail[i..i + 4] == EOCD)
+    else {
+        return Ok(None);
+    };
+    let total = u16::from_le_bytes([tail[at + 10], tail[at + 11]]);
+    Ok((total != 0xFFFF).then_some(u64::from(total)))
 }
 
 /// The entry name as a path inside the folder, or why it is refused. `Ok(None)`: the name

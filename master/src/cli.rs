@@ -16,6 +16,7 @@ use crate::runner::RunOptions;
 use crate::schedule::Algorithm;
 use crate::simulation::{Checked, Error, Simulation, SimulationBuilder};
 use crate::system::{Port, Rate};
+use crate::text::{escape_control, printable_line};
 
 /// Events listed by `mrsim info` at most.
 const INFO_EVENTS: usize = 200;
@@ -82,7 +83,18 @@ struct RunArgs {
     /// Run each FMU in its own process, so a crashing FMU ends the run with an error.
     #[arg(long)]
     isolate: bool,
+    /// Refuse a run whose schedule has more events (component steps and output instants).
+    #[arg(long, default_value_t = DEFAULT_MAX_EVENTS, value_name = "N")]
+    max_events: u64,
+    /// Refuse a run that would write more result rows.
+    #[arg(long, default_value_t = DEFAULT_MAX_ROWS, value_name = "N")]
+    max_rows: u64,
 }
+
+/// Default `--max-events`: about an hour of stepping at the rates mrsim reaches.
+const DEFAULT_MAX_EVENTS: u64 = 1_000_000_000;
+/// Default `--max-rows`: a CSV of some GB per recorded column.
+const DEFAULT_MAX_ROWS: u64 = 100_000_000;
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
 enum AlgorithmArg {
@@ -135,7 +147,7 @@ pub fn main_with_args(args: impl IntoIterator<Item = OsString>) -> ExitCode {
     match result {
         Ok(()) => ExitCode::SUCCESS,
         Err(f) => {
-            eprintln!("mrsim: error: {}", f.message.replace('\n', " "));
+            eprintln!("mrsim: error: {}", printable_line(&f.message));
             ExitCode::from(f.code)
         }
     }
@@ -240,20 +252,29 @@ fn run(args: &RunArgs) -> Result<(), Failure> {
         .as_deref()
         .map(split_signals)
         .unwrap_or_default();
+    refuse_outputs_named_like_inputs(args, &[])?;
+    let mut staged = StagedOutput::beside(&args.out);
     let mut sim = builder(&args.file)
         .algorithm(algorithm)
         .signals(patterns)
         .isolate(args.isolate)
         .build_with_recorder(|_| {
             Ok(Output {
-                csv: CsvRecorder::create(&args.out)?,
+                csv: CsvRecorder::create(staged.temp())?,
                 memory: args.plot.is_some().then(MemoryRecorder::default),
             })
         })
         .map_err(|e| failure(e, None))?;
+    let fmus: Vec<&Path> = sim
+        .components()
+        .iter()
+        .map(|c| c.fmu.path.as_path())
+        .collect();
+    refuse_outputs_named_like_inputs(args, &fmus)?;
+    refuse_large_schedules(args, sim.schedule())?;
     warn_all(sim.warnings());
     if let Some(note) = sim.note() {
-        eprintln!("mrsim: info: {note}");
+        eprintln!("mrsim: info: {}", printable_line(note));
     }
 
     let bar = std::io::stderr().is_terminal().then(|| {
@@ -279,15 +300,27 @@ fn run(args: &RunArgs) -> Result<(), Failure> {
     if let Some(bar) = &bar {
         bar.finish_and_clear();
     }
-    // Unit, recorder and setup failures all mean the simulation did not complete.
-    let stats = result.map_err(|e| failure(e, Some(&args.out)))?;
+    // Unit, recorder and setup failures all mean the simulation did not complete: the rows
+    // so far are kept as `<out>.partial`, any earlier `<out>` is left alone.
+    let stats = match result {
+        Ok(stats) => stats,
+        Err(e) => {
+            drop(sim); // the CSV is flushed and closed before it is renamed
+            return Err(failure(e, Some(&staged.keep_partial())));
+        }
+    };
     // An FMU that asked to end the run ended it cleanly: one warning line each.
     for t in &stats.terminations {
-        eprintln!("mrsim: warning: {}: {t}", file.display());
+        eprintln!(
+            "mrsim: warning: {}",
+            printable_line(&format!("{}: {t}", file.display()))
+        );
     }
-    let output = sim
-        .into_recorder()
-        .map_err(|e| failure(e, Some(&args.out)))?;
+    let output = match sim.into_recorder() {
+        Ok(output) => output,
+        Err(e) => return Err(failure(e, Some(&staged.keep_partial()))),
+    };
+    staged.commit()?;
     if let (Some(png), Some(mut memory)) = (&args.plot, output.memory) {
         if let Some(patterns) = args.plot_signals.as_deref().map(split_signals) {
             keep_columns(&mut memory, &patterns);
@@ -347,8 +380,163 @@ fn keep_columns(memory: &mut crate::recorder::MemoryRecorder, patterns: &[String
 
 fn warn_all(warnings: &[String]) {
     for w in warnings {
-        eprintln!("mrsim: warning: {w}");
+        eprintln!("mrsim: warning: {}", printable_line(w));
     }
+}
+
+/// Results written under a temporary name in the folder of `--out` (so two runs sharing an
+/// `--out` never write into one file) and renamed into place by [`StagedOutput::commit`]
+/// when the run succeeded; a failed run leaves them as `<out>.partial`
+/// ([`StagedOutput::keep_partial`]); dropped uncommitted (nothing simulated), they are removed.
+/// Whatever recorder the CLI makes writes to [`StagedOutput::temp`].
+struct StagedOutput {
+    out: PathBuf,
+    temp: PathBuf,
+    settled: bool,
+}
+
+impl StagedOutput {
+    fn beside(out: &Path) -> Self {
+        let name = out
+            .file_name()
+            .map_or_else(|| "results".into(), |n| n.to_string_lossy().into_owned());
+        let temp = out.with_file_name(format!(".{name}.mrsim-{}.tmp", std::process::id()));
+        Self {
+            out: out.to_path_buf(),
+            temp,
+            settled: false,
+        }
+    }
+
+    fn temp(&self) -> &Path {
+        &self.temp
+    }
+
+    /// `<out>.partial`.
+    fn partial_path(&self) -> PathBuf {
+        let mut p = self.out.clone().into_os_string();
+        p.push(".partial");
+        PathBuf::from(p)
+    }
+
+    /// Renames the results to `<out>.partial` and returns that name (the temporary one if the
+    /// rename failed, or if nothing was written).
+    fn keep_partial(&mut self) -> PathBuf {
+        self.settled = true;
+        let partial = self.partial_path();
+        match std::fs::rename(&self.temp, &partial) {
+            Ok(()) => partial,
+            Err(_) => self.temp.clone(),
+        }
+    }
+
+    fn commit(&mut self) -> Result<(), Failure> {
+        self.settled = true;
+        std::fs::rename(&self.temp, &self.out).map_err(|e| Failure {
+            code: 1,
+            message: format!(
+                "cannot rename the results `{}` to `{}`: {e}",
+                self.temp.display(),
+                self.out.display()
+            ),
+        })?;
+        // A `.partial` of an earlier failed run would now be misleading.
+        let _ = std::fs::remove_file(self.partial_path());
+        Ok(())
+    }
+}
+
+impl Drop for StagedOutput {
+    fn drop(&mut self) {
+        if !self.settled {
+            let _ = std::fs::remove_file(&self.temp);
+        }
+    }
+}
+
+/// Extensions of the files a system is made of: an output with one is refused outright,
+/// which also covers the .ssv files a system references.
+const INPUT_EXTENSIONS: [&str; 5] = ["ssd", "ssp", "ssv", "fmu", "xml"];
+
+/// Refuses an `--out` or `--plot` that is the system file, one of `fmus`, or named like an
+/// input (same file after resolving symlinks and `..`).
+fn refuse_outputs_named_like_inputs(args: &RunArgs, fmus: &[&Path]) -> Result<(), Failure> {
+    let same = |a: &Path, b: &Path| match (a.canonicalize(), b.canonicalize()) {
+        (Ok(a), Ok(b)) => a == b,
+        _ => false,
+    };
+    let outputs = std::iter::once(("--out", args.out.as_path()))
+        .chain(args.plot.as_deref().map(|p| ("--plot", p)));
+    for (flag, out) in outputs {
+        let ext = out
+            .extension()
+            .map(|e| e.to_string_lossy().to_ascii_lowercase());
+        if let Some(ext) = ext.filter(|e| INPUT_EXTENSIONS.contains(&e.as_str())) {
+            return Err(bad_input(format!(
+                "{flag} `{}`: refused: a .{ext} name is for inputs, not results",
+                out.display()
+            )));
+        }
+        let inputs = std::iter::once(args.file.file.as_path()).chain(fmus.iter().copied());
+        for input in inputs {
+            if same(out, input) {
+                return Err(bad_input(format!(
+                    "{flag} `{}`: refused: it is the input `{}`",
+                    out.display(),
+                    input.display()
+                )));
+            }
+        }
+    }
+    if let Some(plot) = &args.plot
+        && same(plot, &args.out)
+    {
+        return Err(bad_input(format!(
+            "--plot `{}`: refused: it is also the --out file",
+            plot.display()
+        )));
+    }
+    Ok(())
+}
+
+/// Refuses a schedule with more events or rows than `--max-events` / `--max-rows` (exit 2),
+/// counted exactly from its ticks before anything runs: one event per period of each periodic
+/// component plus one per output instant (an upper bound of the instants), one row per
+/// output instant plus the stop.
+fn refuse_large_schedules(
+    args: &RunArgs,
+    schedule: &crate::schedule::Schedule,
+) -> Result<(), Failure> {
+    let ticks = u128::from(schedule.stop_ticks);
+    let rows = ticks / u128::from(schedule.output_ticks.max(1)) + 2;
+    let steps: u128 = schedule
+        .period_ticks
+        .iter()
+        .flatten()
+        .map(|&p| ticks / u128::from(p.max(1)))
+        .sum();
+    let events = steps + rows;
+    let file = args.file.file.display();
+    if rows > u128::from(args.max_rows) {
+        return Err(bad_input(format!(
+            "{file}: refused: the output interval {} s gives {rows} rows from {} s to {} s, \
+             more than --max-rows {} (raise it, or give a longer --output-interval)",
+            schedule.output_interval, schedule.start, schedule.stop, args.max_rows
+        )));
+    }
+    if events > u128::from(args.max_events) {
+        return Err(bad_input(format!(
+            "{file}: refused: the schedule has {events} events from {} s to {} s (tick {} s), \
+             more than --max-events {} (raise it if you mean it)",
+            schedule.start, schedule.stop, schedule.tick, args.max_events
+        )));
+    }
+    Ok(())
+}
+
+/// A name from a file, with its control characters escaped (and shortened), for `info`.
+fn esc(name: &str) -> String {
+    escape_control(&crate::text::shorten(name))
 }
 
 fn port_list(ports: &[Port]) -> String {
@@ -357,9 +545,9 @@ fn port_list(ports: &[Port]) -> String {
         if i > 0 {
             s.push_str(", ");
         }
-        s.push_str(&p.name);
+        s.push_str(&esc(&p.name));
         if let Some(u) = &p.unit {
-            let _ = write!(s, " [{u}]");
+            let _ = write!(s, " [{}]", esc(u));
         }
     }
     if s.is_empty() {
@@ -382,7 +570,8 @@ fn check(args: &FileArgs) -> Result<Checked, Failure> {
     let checked = builder(args).check().map_err(|e| failure(e, None))?;
     warn_all(&checked.validated.warnings);
     for w in &checked.schedule.warnings {
-        eprintln!("mrsim: warning: {}: {w}", args.file.display());
+        let line = format!("{}: {w}", args.file.display());
+        eprintln!("mrsim: warning: {}", printable_line(&line));
     }
     Ok(checked)
 }
@@ -395,7 +584,7 @@ fn info(args: &FileArgs) -> Result<(), Failure> {
     } = check(args)?;
     let system = &loaded.system;
     let mut out = String::new();
-    let _ = writeln!(out, "system `{}` ({})", system.name, file.display());
+    let _ = writeln!(out, "system `{}` ({})", esc(&system.name), file.display());
     let _ = writeln!(
         out,
         "start {}, stop {}, output interval {}",
@@ -410,9 +599,9 @@ fn info(args: &FileArgs) -> Result<(), Failure> {
             Rate::Periodic(p) => format!("periodic, period {}", seconds(p)),
         };
         let (fmu, from) = loaded.components.get(i).map_or((String::new(), ""), |ci| {
-            (ci.fmu.path.display().to_string(), ci.rate_source.as_str())
+            (ci.fmu.shown.display().to_string(), ci.rate_source.as_str())
         });
-        let _ = writeln!(out, "  {}: {rate} (from {from}; {fmu})", c.name);
+        let _ = writeln!(out, "  {}: {rate} (from {from}; {fmu})", esc(&c.name));
         let _ = writeln!(out, "    inputs:  {}", port_list(&c.inputs));
         let _ = writeln!(out, "    outputs: {}", port_list(&c.outputs));
         let params: Vec<Port> = c.parameters.iter().map(|(p, _)| p.clone()).collect();
@@ -429,7 +618,10 @@ fn info(args: &FileArgs) -> Result<(), Failure> {
         let _ = writeln!(
             out,
             "  {}.{} -> {}.{}",
-            a.name, a.outputs[conn.from.1].name, b.name, b.inputs[conn.to.1].name
+            esc(&a.name),
+            esc(&a.outputs[conn.from.1].name),
+            esc(&b.name),
+            esc(&b.inputs[conn.to.1].name)
         );
     }
     let _ = writeln!(out, "tick: {}", seconds(schedule.tick));
@@ -441,10 +633,10 @@ fn info(args: &FileArgs) -> Result<(), Failure> {
             let _ = writeln!(out, "hyperperiod: none (no periodic component)");
         }
     }
-    let order: Vec<&str> = schedule
+    let order: Vec<String> = schedule
         .order
         .iter()
-        .map(|&c| system.components[c].name.as_str())
+        .map(|&c| esc(&system.components[c].name))
         .collect();
     let _ = writeln!(out, "visit order: {}", order.join(", "));
     // Step 1 port by port: which outputs each visit reads (a component may appear twice).
@@ -472,7 +664,7 @@ fn info(args: &FileArgs) -> Result<(), Failure> {
                 .collect();
             format!(" after setting {}", compact(&ins))
         };
-        let _ = writeln!(out, "  {}: {}{after}", c.name, compact(&names));
+        let _ = writeln!(out, "  {}: {}{after}", esc(&c.name), compact(&names));
     }
     let events = schedule.events(INFO_EVENTS);
     let _ = writeln!(
@@ -486,9 +678,9 @@ fn info(args: &FileArgs) -> Result<(), Failure> {
         }
     );
     for (k, who) in &events {
-        let names: Vec<&str> = who
+        let names: Vec<String> = who
             .iter()
-            .map(|&c| system.components[c].name.as_str())
+            .map(|&c| esc(&system.components[c].name))
             .collect();
         let rec = if schedule.is_output(*k) {
             " (recorded)"
@@ -519,7 +711,7 @@ fn validate(args: &FileArgs) -> Result<(), Failure> {
     let system = &loaded.system;
     println!(
         "{}: ok: {} components, {} connections, tick {} s",
-        file.display(),
+        escape_control(&file.display().to_string()),
         system.components.len(),
         system.connections.len(),
         schedule.tick

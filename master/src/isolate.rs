@@ -668,8 +668,14 @@ impl UnitFactory for Isolated {
     }
 
     fn instantiate(&self, component: &ComponentInfo) -> Result<Box<dyn Unit>, LoadError> {
-        let unit = IsolatedUnit::spawn(&self.exe, &component.fmu.path, &component.name, &self.tmp)
-            .map_err(|message| LoadError::Isolation { message })?;
+        let fmu = &component.fmu;
+        let unit = IsolatedUnit::spawn(&self.exe, &fmu.path, &component.name, &self.tmp).map_err(
+            |message| LoadError::Isolation {
+                // The host names the file it was given; inside an .ssp that is a temporary one.
+                message: message
+                    .replace(&*fmu.path.to_string_lossy(), &fmu.shown.to_string_lossy()),
+            },
+        )?;
         Ok(Box::new(unit))
     }
 }

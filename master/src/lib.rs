@@ -13,12 +13,14 @@ pub use mrsim_core::{rational, recorder, runner, schedule, system, unit};
 pub mod archive;
 pub mod cli;
 pub mod fmu;
+pub mod input;
 pub(crate) mod isolate;
 pub mod load;
 pub(crate) mod plot;
 pub mod simulate;
 pub mod simulation;
 pub mod ssp;
+pub mod text;
 pub(crate) mod xml;
 
 pub use isolate::Isolated;

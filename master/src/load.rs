@@ -67,7 +67,7 @@ pub enum LoadError {
         message: String,
     },
     /// A .ssd/.ssv element is missing, malformed or unsupported.
-    #[error("{}: {element}: {message}", file.display())]
+    #[error("{}: {}: {message}", file.display(), crate::text::shorten(element))]
     Ssd {
         /// The .ssd (or .ssv).
         file: PathBuf,
@@ -77,7 +77,7 @@ pub enum LoadError {
         message: String,
     },
     /// A connection names a component that does not exist.
-    #[error("{}: {element}: unknown component `{component}`", file.display())]
+    #[error("{}: {}: unknown component `{}`", file.display(), crate::text::shorten(element), crate::text::shorten(component))]
     UnknownComponent {
         /// The .ssd.
         file: PathBuf,
@@ -87,7 +87,7 @@ pub enum LoadError {
         component: String,
     },
     /// A connection or connector names a variable the FMU does not have.
-    #[error("{}: {element}: component `{component}` has no variable `{connector}`", file.display())]
+    #[error("{}: {}: component `{}` has no variable `{}`", file.display(), crate::text::shorten(element), crate::text::shorten(component), crate::text::shorten(connector))]
     UnknownConnector {
         /// The .ssd.
         file: PathBuf,
@@ -99,7 +99,7 @@ pub enum LoadError {
         connector: String,
     },
     /// A connection does not go from an output to an input.
-    #[error("{}: {element}: causality mismatch: {message}", file.display())]
+    #[error("{}: {}: causality mismatch: {message}", file.display(), crate::text::shorten(element))]
     Causality {
         /// The .ssd.
         file: PathBuf,
@@ -109,7 +109,7 @@ pub enum LoadError {
         message: String,
     },
     /// A connection joins variables of different types.
-    #[error("{}: {element}: type mismatch: {message}", file.display())]
+    #[error("{}: {}: type mismatch: {message}", file.display(), crate::text::shorten(element))]
     TypeMismatch {
         /// The .ssd.
         file: PathBuf,
@@ -119,7 +119,7 @@ pub enum LoadError {
         message: String,
     },
     /// Two connections end at the same input.
-    #[error("{}: {element}: input `{input}` already has a source ({first})", file.display())]
+    #[error("{}: {}: input `{}` already has a source ({first})", file.display(), crate::text::shorten(element), crate::text::shorten(input))]
     DoubleConnection {
         /// The .ssd.
         file: PathBuf,
@@ -131,7 +131,7 @@ pub enum LoadError {
         first: String,
     },
     /// A period that is not a positive number, or a fixed-step FMU without one.
-    #[error("{}: component `{component}`: {message}", file.display())]
+    #[error("{}: component `{}`: {message}", file.display(), crate::text::shorten(component))]
     BadPeriod {
         /// The .ssd or .fmu.
         file: PathBuf,
@@ -151,7 +151,7 @@ pub enum LoadError {
         stop: Rational,
     },
     /// A parameter binding or `--param` names a variable that does not exist.
-    #[error("{}: {origin}: unknown parameter `{component}.{variable}`", file.display())]
+    #[error("{}: {}: unknown parameter `{}.{}`", file.display(), crate::text::shorten(origin), crate::text::shorten(component), crate::text::shorten(variable))]
     UnknownParameter {
         /// The system file.
         file: PathBuf,
@@ -163,7 +163,7 @@ pub enum LoadError {
         variable: String,
     },
     /// A parameter value that cannot be applied (wrong type, not settable, bad text).
-    #[error("{}: {origin}: parameter `{target}`: {message}", file.display())]
+    #[error("{}: {}: parameter `{}`: {message}", file.display(), crate::text::shorten(origin), crate::text::shorten(target))]
     BadParameter {
         /// The system file.
         file: PathBuf,
@@ -425,7 +425,13 @@ fn open_fmus(ssd: &Ssd, limits: &Limits, load_binaries: bool) -> Result<Vec<Arc<
         let fmu = match by_file.get(&key) {
             Some(f) => Arc::clone(f),
             None => {
-                let mut fmu = Fmu::open(&c.source_path, limits)?;
+                // Inside an .ssp the FMU is named `x.ssp!/resources/c.fmu`, not by its
+                // temporary path.
+                let shown = match ssd.shown.to_string_lossy().split_once("!/") {
+                    Some((archive, _)) => PathBuf::from(format!("{archive}!/{}", c.source)),
+                    None => c.source_path.clone(),
+                };
+                let mut fmu = Fmu::open_as(&c.source_path, &shown, limits)?;
                 if load_binaries {
                     fmu.load_library()?;
                 }
@@ -495,7 +501,7 @@ fn resolve(
                 element: format!("ssd:Component `{}`", ssd.components[i].name),
                 message: format!(
                     "{} says canBeInstantiatedOnlyOncePerProcess, and component `{}` already uses it",
-                    fmu.path.display(),
+                    fmu.shown.display(),
                     ssd.components[j].name
                 ),
             });
@@ -503,7 +509,7 @@ fn resolve(
         if cs.needs_execution_tool && !(0..i).any(|j| Arc::ptr_eq(&fmus[j], fmu)) {
             warnings.push(format!(
                 "{}: needsExecutionTool=\"true\": it may need another tool installed",
-                fmu.path.display()
+                fmu.shown.display()
             ));
         }
     }
@@ -543,18 +549,21 @@ fn resolve(
         let outputs: Vec<usize> = (0..md.variables.len())
             .filter(|&i| md.variables[i].causality == Causality::Output)
             .collect();
+        // Indexed, so a model of n outputs is resolved in O(n), not O(n^2) (issue 18).
+        let mut declared: HashMap<usize, &Option<Vec<usize>>> = HashMap::new();
+        for d in &md.outputs {
+            declared.entry(d.index).or_insert(&d.dependencies);
+        }
+        let input_position: HashMap<usize, usize> =
+            inputs.iter().enumerate().map(|(k, &i)| (i, k)).collect();
         let output_dependencies = outputs
             .iter()
             .map(|&o| {
-                md.outputs
-                    .iter()
-                    .find(|d| d.index == o)
-                    .and_then(|d| d.dependencies.as_ref())
-                    .map(|deps| {
-                        deps.iter()
-                            .filter_map(|dv| inputs.iter().position(|&i| i == *dv))
-                            .collect()
-                    })
+                declared.get(&o).and_then(|d| d.as_ref()).map(|deps| {
+                    deps.iter()
+                        .filter_map(|dv| input_position.get(dv).copied())
+                        .collect()
+                })
             })
             .collect();
         components.push(Component {
@@ -735,8 +744,10 @@ fn resolve(
     for o in overrides {
         let origin = format!("--param {o}");
         let full = format!("{}.{}", o.component, o.variable);
-        let (ci, var) = match index.get(o.component.as_str()) {
-            Some(&ci) => (ci, o.variable.as_str()),
+        // The longest component name before a dot, so `--param a.b.x=1` reaches a
+        // component named `a.b` (docs/mrsim.md).
+        let (ci, var) = match split_target_longest(&index, &full) {
+            Some(found) => found,
             // A single FMU: `var=value` style names with a dot are tried whole.
             None if components.len() == 1 && fmus[0].model.variable_index(&full).is_some() => {
                 (0, full.as_str())
@@ -794,6 +805,15 @@ fn resolve(
 /// `comp.var` -> (component index, var), trying every dot (component names may contain dots).
 fn split_target<'a>(index: &HashMap<&str, usize>, name: &'a str) -> Option<(usize, &'a str)> {
     name.match_indices('.')
+        .find_map(|(i, _)| index.get(&name[..i]).map(|&c| (c, &name[i + 1..])))
+}
+
+/// As [`split_target`], but the longest component name wins (for `--param`).
+fn split_target_longest<'a>(
+    index: &HashMap<&str, usize>,
+    name: &'a str,
+) -> Option<(usize, &'a str)> {
+    name.rmatch_indices('.')
         .find_map(|(i, _)| index.get(&name[..i]).map(|&c| (c, &name[i + 1..])))
 }
 

@@ -51,6 +51,9 @@ pub struct PlotError {
     pub message: String,
 }
 
+/// Largest font file read (DejaVuSans is 0.7 MB).
+const MAX_FONT_BYTES: u64 = 64 << 20;
+
 /// Loads and registers the font once per process; the error says where it looked.
 fn font() -> Result<(), String> {
     static FONT: OnceLock<Result<(), String>> = OnceLock::new();
@@ -61,8 +64,13 @@ fn font() -> Result<(), String> {
             .cloned()
             .chain(FONT_PATHS.iter().map(PathBuf::from));
         for path in candidates {
-            let Ok(bytes) = std::fs::read(&path) else {
-                continue;
+            let bytes = match crate::input::read_bounded(&path, MAX_FONT_BYTES) {
+                Ok(bytes) => bytes,
+                // A font the user named explicitly says why it was not used.
+                Err(e) if from_env.as_ref() == Some(&path) && path.exists() => {
+                    return Err(format!("MRSIM_FONT `{}`: {e}", path.display()));
+                }
+                Err(_) => continue,
             };
             // plotters keeps fonts for the whole process; this runs once.
             let bytes: &'static [u8] = Box::leak(bytes.into_boxed_slice());

@@ -35,7 +35,7 @@ pub const DEFAULT_POINTS: i64 = 500;
 
 /// A parameter text that is not `component.variable=value`.
 #[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
-#[error("--param `{text}`: {message}")]
+#[error("--param `{}`: {message}", crate::text::shorten(text))]
 pub struct ParamTextError {
     /// The text given.
     pub text: String,
@@ -119,19 +119,26 @@ pub enum Error {
         source: RunError,
     },
     /// `component.variable` names no input or output of the system.
-    #[error("`{name}` is no input or output of a component (names are component.variable)")]
+    #[error(
+        "`{}` is no input or output of a component (names are component.variable)",
+        crate::text::shorten(name)
+    )]
     UnknownVariable {
         /// The name given.
         name: String,
     },
     /// Only inputs are set by name.
-    #[error("`{name}` is an output; only inputs are set")]
+    #[error("`{}` is an output; only inputs are set", crate::text::shorten(name))]
     NotAnInput {
         /// The name given.
         name: String,
     },
     /// The input is fed by a connection, which would overwrite the value at the next instant.
-    #[error("input `{name}` is connected to `{from}`; only unconnected inputs are set")]
+    #[error(
+        "input `{}` is connected to `{}`; only unconnected inputs are set",
+        crate::text::shorten(name),
+        crate::text::shorten(from)
+    )]
     Connected {
         /// The input.
         name: String,
@@ -139,7 +146,10 @@ pub enum Error {
         from: String,
     },
     /// A value of another type than the variable's.
-    #[error("`{name}` is a {expected} variable, given a {given} value")]
+    #[error(
+        "`{}` is a {expected} variable, given a {given} value",
+        crate::text::shorten(name)
+    )]
     WrongType {
         /// The variable.
         name: String,

@@ -43,7 +43,7 @@ pub enum SspError {
         source: std::io::Error,
     },
     /// A .ssd/.ssv element is missing, malformed or unsupported.
-    #[error("{}: {element}: {message}", file.display())]
+    #[error("{}: {}: {message}", file.display(), crate::text::shorten(element))]
     Ssd {
         /// The .ssd (or .ssv).
         file: PathBuf,
@@ -53,7 +53,7 @@ pub enum SspError {
         message: String,
     },
     /// A rate annotation that is not a number.
-    #[error("{}: component `{component}`: {message}", file.display())]
+    #[error("{}: component `{}`: {message}", file.display(), crate::text::shorten(component))]
     BadPeriod {
         /// The .ssd.
         file: PathBuf,

@@ -174,9 +174,9 @@ fn stair_discarding_without_terminating_is_a_failure_with_the_rows_before_it() {
             assert!(e.contains(word), "{extra:?}: `{word}` missing from: {e}");
         }
         assert!(lines(&err, "mrsim: warning:").is_empty(), "{err}");
-        // Every row through 8.8 s, the instant whose step failed.
+        // Every row through 8.8 s, the instant whose step failed (kept as `<out>.partial`).
         assert_eq!(
-            counter_rows(&d.path().join("out.csv")),
+            counter_rows(&d.path().join("out.csv.partial")),
             stair_rows(44),
             "{extra:?}"
         );

@@ -14,6 +14,9 @@ mod util;
 #[path = "corpus/bomb.rs"]
 mod bomb;
 
+#[path = "corpus/hostile.rs"]
+mod hostile;
+
 use std::path::{Path, PathBuf};
 use std::process::{Command, Stdio};
 use std::sync::OnceLock;
@@ -31,7 +34,9 @@ const C_SOURCE: &str = concat!(include_str!("c/fmi2_min.h"), include_str!("corpu
 fn c_binaries() -> &'static Option<Vec<(&'static str, PathBuf)>> {
     static BINS: OnceLock<Option<Vec<(&'static str, PathBuf)>>> = OnceLock::new();
     BINS.get_or_init(|| {
-        let dir = std::env::temp_dir().join(format!("mrsim-corpus-cc-{}", std::process::id()));
+        // Under target/ (CARGO_TARGET_TMPDIR), not /tmp: a static is never dropped, so this
+        // folder cannot be removed at exit; it is reused (overwritten) by the next run.
+        let dir = Path::new(env!("CARGO_TARGET_TMPDIR")).join("mrsim-corpus-cc");
         std::fs::create_dir_all(&dir).expect("cc dir");
         let src = dir.join("cfmu.c");
         std::fs::write(&src, C_SOURCE).expect("write c");
@@ -683,6 +688,30 @@ struct Outcome {
     code: Option<i32>,
     signal: Option<i32>,
     stderr: String,
+    /// Wall time of the run.
+    wall: Duration,
+    /// Peak resident set (VmHWM of /proc/PID/status, polled while it runs), kB.
+    peak_kb: u64,
+}
+
+/// Time and memory an amplification case may take: generous limits that a regression (an
+/// expansion, a quadratic loop, an unbounded read) would exceed by orders of magnitude.
+#[derive(Clone, Copy)]
+struct Bound {
+    wall: Duration,
+    rss_mb: u64,
+}
+
+/// VmHWM of a running process, kB (0 when unreadable: gone, or not Linux).
+fn peak_rss_kb(pid: u32) -> u64 {
+    std::fs::read_to_string(format!("/proc/{pid}/status"))
+        .ok()
+        .and_then(|s| {
+            s.lines()
+                .find_map(|l| l.strip_prefix("VmHWM:"))
+                .and_then(|v| v.trim().trim_end_matches("kB").trim().parse().ok())
+        })
+        .unwrap_or(0)
 }
 
 /// Runs mrsim in `dir` with TMPDIR = `tmp`, killing it after TIMEOUT.
@@ -698,7 +727,9 @@ fn run_mrsim(args: &[String], dir: &Path, tmp: &Path) -> Result<Outcome, String>
         .spawn()
         .map_err(|e| format!("cannot start mrsim: {e}"))?;
     let t0 = Instant::now();
+    let mut peak_kb = 0;
     let status = loop {
+        peak_kb = peak_kb.max(peak_rss_kb(child.id()));
         if let Some(st) = child.try_wait().expect("wait") {
             break st;
         }
@@ -714,6 +745,8 @@ fn run_mrsim(args: &[String], dir: &Path, tmp: &Path) -> Result<Outcome, String>
         code: status.code(),
         signal: status.signal(),
         stderr: std::fs::read_to_string(&err_path).unwrap_or_default(),
+        wall: t0.elapsed(),
+        peak_kb,
     })
 }
 
@@ -759,8 +792,14 @@ fn check_csv(path: &Path, until: Until) -> Result<usize, String> {
     }
 }
 
-/// Runs one case; Ok(None) when skipped.
-fn check(case: &Case, root: &Path, n: usize) -> Result<Option<String>, String> {
+/// Runs one case; Ok(None) when skipped. With a bound, the run's wall time and peak RSS
+/// must stay under it.
+fn check(
+    case: &Case,
+    root: &Path,
+    n: usize,
+    bound: Option<Bound>,
+) -> Result<Option<String>, String> {
     let dir = root.join(format!("case{n}"));
     let tmp = root.join(format!("tmp{n}"));
     std::fs::create_dir_all(&dir).expect("case dir");
@@ -771,11 +810,33 @@ fn check(case: &Case, root: &Path, n: usize) -> Result<Option<String>, String> {
         Err(Need::Fail(why)) => return Err(why),
     };
     let csv = dir.join("out.csv");
-    if args[0] == "run" {
+    // A failed run keeps its rows as `<out>.partial` (docs/reliability.md).
+    let partial = dir.join("out.csv.partial");
+    if args[0] == "run" && !args.iter().any(|a| a == "--out") {
         args.extend(["--out".into(), s(&csv)]);
     }
     let o = run_mrsim(&args, &dir, &tmp)?;
     let mut problems = Vec::new();
+    if let Some(b) = bound {
+        if o.wall > b.wall {
+            problems.push(format!(
+                "took {:?}, more than the bound {:?}",
+                o.wall, b.wall
+            ));
+        }
+        if o.peak_kb > b.rss_mb * 1024 {
+            problems.push(format!(
+                "peak RSS {} MB, more than the bound {} MB",
+                o.peak_kb / 1024,
+                b.rss_mb
+            ));
+        }
+        eprintln!(
+            "     measured: {:.2} s wall, {:.1} MB peak RSS",
+            o.wall.as_secs_f64(),
+            o.peak_kb as f64 / 1024.0
+        );
+    }
     if o.code != Some(case.code) {
         problems.push(format!(
             "exit code {:?} (signal {:?}), expected {}",
@@ -802,11 +863,19 @@ fn check(case: &Case, root: &Path, n: usize) -> Result<Option<String>, String> {
         _ => problems.push(format!("{} `mrsim: error:` lines", errors.len())),
     }
     if let Some(t) = case.fails_at {
-        if let Err(e) = check_csv(&csv, t) {
+        if let Err(e) = check_csv(&partial, t) {
             problems.push(e);
         }
-    } else if csv.exists() {
+    } else if csv.exists() || partial.exists() {
         problems.push("a CSV was written although the run never started".into());
+    }
+    let stray: Vec<String> = std::fs::read_dir(&dir)
+        .expect("case dir")
+        .filter_map(|e| e.ok().map(|e| e.file_name().to_string_lossy().into_owned()))
+        .filter(|n| n.ends_with(".tmp"))
+        .collect();
+    if !stray.is_empty() {
+        problems.push(format!("temporary results left: {stray:?}"));
     }
     let left: Vec<String> = std::fs::read_dir(&tmp)
         .expect("tmp")
@@ -831,12 +900,17 @@ fn bad_input_corpus() {
     let root = tempfile::tempdir().expect("root");
     let only = std::env::var("CORPUS_CASE").ok();
     let mut failures = Vec::new();
-    for (n, case) in cases().iter().enumerate() {
+    let all = cases()
+        .into_iter()
+        .map(|c| (c, None))
+        .chain(hostile::cases());
+    for (n, (case, bound)) in all.enumerate() {
+        let case = &case;
         if only.as_deref().is_some_and(|o| !case.name.contains(o)) {
             continue;
         }
         let t0 = Instant::now();
-        match check(case, root.path(), n) {
+        match check(case, root.path(), n, bound) {
             Ok(None) => eprintln!("ok   {} ({:.1} s)", case.name, t0.elapsed().as_secs_f64()),
             Ok(Some(why)) => eprintln!("skip {}: {why}", case.name),
             Err(e) => {

@@ -15,18 +15,29 @@ use std::process::Output;
 use std::sync::atomic::{AtomicUsize, Ordering};
 use util::{packaged_fmu, stderr};
 
-/// A fresh folder holding a copy of first_order.fmu.
-fn workdir(name: &str) -> PathBuf {
-    static N: AtomicUsize = AtomicUsize::new(0);
-    let dir = std::env::temp_dir().join(format!(
-        "mrsim-it-{}-{}-{name}",
-        std::process::id(),
-        N.fetch_add(1, Ordering::Relaxed)
-    ));
-    let _ = std::fs::remove_dir_all(&dir);
-    std::fs::create_dir_all(&dir).unwrap();
-    std::fs::copy(packaged_fmu("first_order"), dir.join("first_order.fmu")).unwrap();
-    dir
+/// A fresh folder holding a copy of first_order.fmu, removed when dropped (nothing is left
+/// in /tmp).
+fn workdir(name: &str) -> Workdir {
+    let dir = tempfile::Builder::new()
+        .prefix(&format!("mrsim-it-{name}-"))
+        .tempdir()
+        .unwrap();
+    std::fs::copy(
+        packaged_fmu("first_order"),
+        dir.path().join("first_order.fmu"),
+    )
+    .unwrap();
+    Workdir(dir)
+}
+
+/// A test's folder: a path, removed on drop.
+struct Workdir(tempfile::TempDir);
+
+impl std::ops::Deref for Workdir {
+    type Target = Path;
+    fn deref(&self) -> &Path {
+        self.0.path()
+    }
 }
 
 /// One first_order instance: name, period annotation, parameters.
@@ -435,9 +446,10 @@ fn a_failing_fmu_exits_1_and_keeps_the_rows_through_the_failing_instant() {
     ] {
         assert!(line.contains(word), "`{word}` not in: {line}");
     }
-    let text = std::fs::read_to_string(dir.join("results.csv")).unwrap();
+    // A failed run keeps its rows as `<out>.partial` (docs/reliability.md).
+    let text = std::fs::read_to_string(dir.join("results.csv.partial")).unwrap();
     assert!(text.ends_with('\n'), "complete rows only");
-    let csv = Csv::read(&dir.join("results.csv"));
+    let csv = Csv::read(&dir.join("results.csv.partial"));
     // The row at 0.29 s was complete before the step from it failed.
     assert_eq!(csv.rows.len(), 30, "rows 0 .. 0.29 s");
     assert!(csv.rows.iter().all(|r| r.len() == 3));

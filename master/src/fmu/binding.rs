@@ -214,15 +214,21 @@ pub unsafe extern "C" fn mrsim_fmu_log(
         let (instance, category, message) =
             unsafe { (text(instance), text(category), text(message)) };
         let component = env.map_or(instance.as_ref(), |e| e.component.as_str());
+        // Printed escaped: a newline in a name or message must not forge an mrsim line.
+        let (component, category, shown) = (
+            crate::text::escape_control(component),
+            crate::text::escape_control(&category),
+            crate::text::escape_control(&message),
+        );
         let verbose = env.is_some_and(|e| e.verbose);
         if status != sys::fmi2Status_fmi2OK || verbose {
             let mut err = std::io::stderr().lock();
             let _ = if status == sys::fmi2Status_fmi2OK || status == sys::fmi2Status_fmi2Warning {
-                writeln!(err, "[{component}] {category}: {message}")
+                writeln!(err, "[{component}] {category}: {shown}")
             } else {
                 writeln!(
                     err,
-                    "[{component}] {category}: {message} ({})",
+                    "[{component}] {category}: {shown} ({})",
                     status_name(status)
                 )
             };
@@ -289,7 +295,7 @@ impl FmuUnit {
     /// fmi2Instantiate (Co-Simulation, not visible; debug logging on when `verbose`).
     pub fn instantiate(fmu: &Arc<Fmu>, component: &str, verbose: bool) -> Result<Self, FmuError> {
         let inst_err = |message: String| FmuError::Instantiate {
-            fmu: fmu.path.clone(),
+            fmu: fmu.shown.clone(),
             component: component.to_string(),
             message,
         };
@@ -456,7 +462,8 @@ impl FmuUnit {
                     };
                     eprintln!(
                         "[{}] {function} returned fmi2Warning at t = {} s{more}",
-                        self.name, self.time
+                        crate::text::escape_control(&self.name),
+                        self.time
                     );
                 }
                 Ok(())

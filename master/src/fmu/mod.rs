@@ -59,7 +59,7 @@ pub enum FmuError {
         message: String,
     },
     /// fmi2Instantiate failed.
-    #[error("{}: component `{component}`: {message}", fmu.display())]
+    #[error("{}: component `{}`: {message}", fmu.display(), crate::text::shorten(component))]
     Instantiate {
         /// The .fmu.
         fmu: PathBuf,
@@ -93,6 +93,9 @@ pub struct Fmu {
     library: Option<Library>,
     /// The .fmu file.
     pub path: PathBuf,
+    /// The .fmu as messages name it: `path`, or `system.ssp!/resources/x.fmu` for an FMU
+    /// inside an archive (whose `path` is in a temporary folder).
+    pub shown: PathBuf,
     /// Its model description.
     pub model: ModelDescription,
     dir: TempDir,
@@ -112,24 +115,30 @@ impl Fmu {
     /// Extracts `path` and reads its model description; checks that the binary for this
     /// platform is present (without loading it).
     pub fn open(path: &Path, limits: &Limits) -> Result<Self, FmuError> {
+        Self::open_as(path, path, limits)
+    }
+
+    /// [`Fmu::open`], naming the FMU `shown` in messages about its contents.
+    pub fn open_as(path: &Path, shown: &Path, limits: &Limits) -> Result<Self, FmuError> {
         let dir = archive::extract(path, limits)?;
         let md_path = model_description::path_in(dir.path());
         if !md_path.is_file() {
             return Err(ModelDescriptionError::Invalid {
-                file: path.to_path_buf(),
+                file: shown.to_path_buf(),
                 element: "modelDescription.xml".into(),
                 message: "the archive has no modelDescription.xml at its root".into(),
             }
             .into());
         }
         // Errors name the .fmu and the file inside it, not the temporary folder.
-        let shown = path.join("modelDescription.xml");
+        let md_shown = shown.join("modelDescription.xml");
         let xml = crate::xml::read_xml_file(&md_path)
-            .map_err(|e| ModelDescriptionError::from(e.rename_file(&shown)))?;
-        let model = ModelDescription::parse(&xml, &shown)?;
+            .map_err(|e| ModelDescriptionError::from(e.rename_file(&md_shown)))?;
+        let model = ModelDescription::parse(&xml, &md_shown)?;
         let fmu = Self {
             library: None,
             path: path.to_path_buf(),
+            shown: shown.to_path_buf(),
             model,
             dir,
         };
@@ -162,7 +171,7 @@ impl Fmu {
             .unwrap_or_default();
         have.sort();
         Err(FmuError::MissingBinary {
-            fmu: self.path.clone(),
+            fmu: self.shown.clone(),
             binary: rel,
             available: if have.is_empty() {
                 "no binaries folder".into()
@@ -178,9 +187,9 @@ impl Fmu {
             let bin = self.binary_path()?;
             // Errors name the library as a path inside the .fmu, not the temporary folder.
             let shown = self
-                .path
+                .shown
                 .join(bin.strip_prefix(self.dir.path()).unwrap_or(&bin));
-            let lib = Library::load(&bin, &shown, &self.path).map_err(|e| match e {
+            let lib = Library::load(&bin, &shown, &self.shown).map_err(|e| match e {
                 FmuError::Library {
                     fmu,
                     library,

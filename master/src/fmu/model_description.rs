@@ -11,7 +11,11 @@ use std::path::{Path, PathBuf};
 
 use crate::rational::Rational;
 use crate::system::VarType;
-use crate::xml::{XmlError, parse_xml, read_xml_file};
+use crate::xml::{XmlError, parse_xml_in_order, read_xml_file};
+
+/// Most ScalarVariables a model description may declare (docs/reliability.md, "Bounds":
+/// reading 100 000 takes about 110 MB in a debug build).
+pub const MAX_VARIABLES: usize = 200_000;
 
 /// Why a modelDescription.xml could not be read. Every message names the file and the element.
 #[derive(Debug, thiserror::Error)]
@@ -28,7 +32,7 @@ pub enum ModelDescriptionError {
         found: Option<String>,
     },
     /// An element is missing or has a bad value.
-    #[error("{}: {element}: {message}", file.display())]
+    #[error("{}: {}: {message}", file.display(), crate::text::shorten(element))]
     Invalid {
         /// The modelDescription.xml.
         file: PathBuf,
@@ -194,7 +198,16 @@ impl ModelDescription {
 
     /// Parses the text of a modelDescription.xml; `file` names it in errors.
     pub fn parse(xml: &str, file: &Path) -> Result<Self, ModelDescriptionError> {
-        let raw: raw::Md = parse_xml(xml, file)?;
+        // Counted before parsing: the reader's memory and time grow with the variables.
+        let count = xml.matches("<ScalarVariable").count();
+        if count > MAX_VARIABLES {
+            return Err(XmlError::Malformed {
+                file: file.to_path_buf(),
+                message: format!("{count} ScalarVariables, more than the limit of {MAX_VARIABLES}"),
+            }
+            .into());
+        }
+        let raw: raw::Md = parse_xml_in_order(xml, file)?;
         convert(raw, file)
     }
 }
