@@ -12,7 +12,6 @@ mod util;
 use std::path::{Path, PathBuf};
 use std::process::Output;
 
-use std::sync::atomic::{AtomicUsize, Ordering};
 use util::{packaged_fmu, stderr};
 
 /// A fresh folder holding a copy of first_order.fmu, removed when dropped (nothing is left

@@ -415,7 +415,7 @@ pub(super) fn cases() -> Vec<(Case, Option<Bound>)> {
                 2,
                 &[
                     "system.ssd",
-                    "nnnn… (10485",
+                    "nnnn… (1048608 bytes)",
                     "bytes)",
                     "unknown component `ghost`",
                 ],
@@ -511,7 +511,8 @@ pub(super) fn cases() -> Vec<(Case, Option<Bound>)> {
                 "text: a newline in a component name",
                 |d| {
                     first_order(d)?;
-                    let name = "a&#10;mrsim: error: forged&#27;[2K";
+                    // A newline, a bidi override (U+202E) and a C1 control (U+0085).
+                    let name = "a&#10;mrsim: error: forged&#8238;x&#133;";
                     let text = ssd(
                         &[(name, "fo.fmu", &rate("1/100"))],
                         &[(name, "y", "ghost", "u")],
@@ -520,7 +521,10 @@ pub(super) fn cases() -> Vec<(Case, Option<Bound>)> {
                     Ok(run_args(&write(d, "system.ssd", &text)))
                 },
                 2,
-                &["a\\nmrsim: error: forged\\e[2K", "unknown component ghost"],
+                &[
+                    "a\\nmrsim: error: forged\\u{202e}x\\u{85}",
+                    "unknown component `ghost`",
+                ],
                 None,
             ),
             None,
@@ -625,4 +629,96 @@ pub(super) fn cases() -> Vec<(Case, Option<Bound>)> {
 /// The XML cases' model description (two variables).
 fn util_md() -> String {
     super::md_with(&var("y", 1, "output", "Real"), r#"<Unknown index="2"/>"#)
+}
+
+/// A failed run leaves an earlier `--out` as it was and keeps its own rows as
+/// `<out>.partial`; a later successful run replaces `--out` and removes the `.partial`.
+#[test]
+fn a_failed_run_keeps_the_previous_results_and_names_its_partial_file() {
+    let root = tempfile::tempdir().expect("root");
+    let (dir, tmp) = (root.path().join("d"), root.path().join("t"));
+    std::fs::create_dir_all(&dir).expect("dir");
+    std::fs::create_dir_all(&tmp).expect("tmp");
+    let args = match super::fo_system(&dir, &[]) {
+        Ok(a) => a,
+        Err(Need::Skip(_)) => return,
+        Err(Need::Fail(why)) => panic!("{why}"),
+    };
+    let out = dir.join("out.csv");
+    std::fs::write(&out, "earlier results\n").expect("write");
+    let mut failing = args.clone();
+    failing.extend(["--param", "a.T_c=-1", "--out", "out.csv"].map(String::from));
+    let o = super::run_mrsim(&failing, &dir, &tmp).expect("runs");
+    assert_eq!(o.code, Some(1), "{}", o.stderr);
+    assert!(
+        o.stderr.contains("results so far are in `out.csv.partial`"),
+        "{}",
+        o.stderr
+    );
+    assert_eq!(
+        std::fs::read_to_string(&out).expect("out"),
+        "earlier results\n"
+    );
+    assert!(dir.join("out.csv.partial").is_file());
+    let mut fine = args;
+    fine.extend(["--out", "out.csv"].map(String::from));
+    let o = super::run_mrsim(&fine, &dir, &tmp).expect("runs");
+    assert_eq!(o.code, Some(0), "{}", o.stderr);
+    assert!(
+        std::fs::read_to_string(&out)
+            .expect("out")
+            .starts_with("time,")
+    );
+    assert!(
+        !dir.join("out.csv.partial").exists(),
+        "stale .partial removed"
+    );
+    let left: Vec<_> = std::fs::read_dir(&dir)
+        .expect("dir")
+        .filter_map(|e| e.ok())
+        .filter(|e| e.file_name().to_string_lossy().ends_with(".tmp"))
+        .collect();
+    assert!(left.is_empty(), "temporary results left: {left:?}");
+}
+
+/// MRSIM_FONT naming /dev/zero or a FIFO is refused at once (no endless read, no block).
+#[test]
+fn a_font_that_is_not_a_regular_file_is_refused() {
+    let root = tempfile::tempdir().expect("root");
+    let dir = root.path().join("d");
+    std::fs::create_dir_all(&dir).expect("dir");
+    let args = match super::fo_system(&dir, &[]) {
+        Ok(a) => a,
+        Err(Need::Skip(_)) => return,
+        Err(Need::Fail(why)) => panic!("{why}"),
+    };
+    let fifo_path = match fifo(&dir, "font.ttf") {
+        Ok(p) => p,
+        Err(_) => return,
+    };
+    for (font, words) in [
+        ("/dev/zero".into(), "character device"),
+        (fifo_path, "FIFO"),
+    ] {
+        let mut a = args.clone();
+        a.extend(["--plot", "p.png"].map(String::from));
+        let o = std::process::Command::new(env!("CARGO_BIN_EXE_mrsim"))
+            .args(&a)
+            .current_dir(&dir)
+            .env("MRSIM_FONT", &font)
+            .env("TMPDIR", root.path())
+            .stdin(std::process::Stdio::null())
+            .output()
+            .expect("runs");
+        let err = String::from_utf8_lossy(&o.stderr);
+        assert_eq!(o.status.code(), Some(1), "{err}");
+        let line = err
+            .lines()
+            .find(|l| l.starts_with("mrsim: error:"))
+            .unwrap_or_else(|| panic!("no error line: {err}"));
+        assert!(
+            line.contains("MRSIM_FONT") && line.contains(words),
+            "{line}"
+        );
+    }
 }
