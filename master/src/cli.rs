@@ -468,6 +468,12 @@ fn refuse_outputs_named_like_inputs(args: &RunArgs, fmus: &[&Path]) -> Result<()
     let outputs = std::iter::once(("--out", args.out.as_path()))
         .chain(args.plot.as_deref().map(|p| ("--plot", p)));
     for (flag, out) in outputs {
+        if out.is_dir() {
+            return Err(bad_input(format!(
+                "{flag} `{}`: refused: it is a directory",
+                out.display()
+            )));
+        }
         let ext = out
             .extension()
             .map(|e| e.to_string_lossy().to_ascii_lowercase());
