@@ -704,7 +704,10 @@ fn info(args: &FileArgs) -> Result<(), Failure> {
             }
         );
     }
-    print!("{out}");
+    // Names are escaped where they are written; paths and the rest here.
+    for line in out.lines() {
+        println!("{}", escape_control(line));
+    }
     Ok(())
 }
 
