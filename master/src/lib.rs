@@ -14,12 +14,14 @@ pub mod archive;
 pub mod cli;
 pub mod fmu;
 pub(crate) mod guard;
+pub mod input;
 pub(crate) mod isolate;
 pub mod load;
 pub(crate) mod plot;
 pub mod simulate;
 pub mod simulation;
 pub mod ssp;
+pub mod text;
 pub(crate) mod xml;
 
 pub use isolate::Isolated;

@@ -78,6 +78,28 @@ fn processes_under(tmp: &Path) -> Vec<String> {
     out
 }
 
+/// `<out>.partial`.
+fn partial_of(csv: &Path) -> std::path::PathBuf {
+    let mut p = csv.as_os_str().to_owned();
+    p.push(".partial");
+    p.into()
+}
+
+/// The results a running mrsim is writing: `--out` is staged as `.<name>.mrsim-<pid>.tmp` beside
+/// it until the run ends.
+fn staged_rows(csv: &Path) -> usize {
+    let name = csv.file_name().expect("name").to_string_lossy();
+    let prefix = format!(".{name}.mrsim-");
+    std::fs::read_dir(csv.parent().expect("folder"))
+        .into_iter()
+        .flatten()
+        .flatten()
+        .filter(|e| e.file_name().to_string_lossy().starts_with(&prefix))
+        .map(|e| std::fs::read_to_string(e.path()).map_or(0, |t| t.lines().count()))
+        .max()
+        .unwrap_or(0)
+}
+
 /// The corpus checks on one outcome; the problems found.
 fn problems(o: &Outcome, expect: &Expect<'_>, csv: &Path, tmp: &Path) -> Vec<String> {
     let mut p = Vec::new();
@@ -106,13 +128,17 @@ fn problems(o: &Outcome, expect: &Expect<'_>, csv: &Path, tmp: &Path) -> Vec<Str
         }
         _ => p.push(format!("{} `mrsim: error:` lines", errors.len())),
     }
+    // A failed or interrupted run keeps its rows as `<out>.partial` (docs/reliability.md).
+    let partial = partial_of(csv);
     match expect.csv {
         Some(until) => {
-            if let Err(e) = check_csv(csv, until) {
+            if let Err(e) = check_csv(&partial, until) {
                 p.push(e);
             }
         }
-        None if csv.exists() => p.push("a CSV was written although the run never started".into()),
+        None if csv.exists() || partial.exists() => {
+            p.push("a CSV was written although the run never started".into())
+        }
         None => {}
     }
     let left: Vec<String> = std::fs::read_dir(tmp)
@@ -316,7 +342,7 @@ fn signals_stop_at_a_complete_row() {
             let child = launch(&args, &dir, &tmp, &[], Stdio::null());
             // The first rows reach the file once the recorder's buffer fills.
             let t0 = Instant::now();
-            while std::fs::read_to_string(&csv).map_or(0, |t| t.lines().count()) < 2 {
+            while staged_rows(&csv) < 2 {
                 assert!(t0.elapsed() < CASE_LIMIT, "{label}: no rows appeared");
                 std::thread::sleep(Duration::from_millis(10));
             }
