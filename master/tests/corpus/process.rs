@@ -61,6 +61,9 @@ fn wait(mut child: Child, dir: &Path) -> Result<Outcome, String> {
         code: status.code(),
         signal: status.signal(),
         stderr: std::fs::read_to_string(dir.join("stderr.txt")).unwrap_or_default(),
+        wall: t0.elapsed(),
+        // Not watched here: these cases bound time only (CASE_LIMIT).
+        peak_kb: 0,
     })
 }
 
@@ -334,7 +337,10 @@ fn signals_stop_at_a_complete_row() {
                 return;
             };
             let csv = dir.join("out.csv");
-            args.extend(["--stop", "1000000", "--out"].map(String::from));
+            // 1e8 rows: past the default --max-rows, which a run this long must raise.
+            args.extend(
+                ["--stop", "1000000", "--max-rows", "1000000000", "--out"].map(String::from),
+            );
             args.push(s(&csv));
             if isolate {
                 args.push("--isolate".into());
