@@ -4,7 +4,9 @@
 //! The controller holds a model of the plant (inertia and spring, [`RigidBody`]) and cancels
 //! the model's spring torque. It returns the torque with the errors e_R and e_ω.
 
-use crate::rigid_body::{RigidBody, check_finite, check_rotation};
+use crate::rigid_body::{
+    BodyRate, BodyState, RigidBody, StepConfig, check_finite, check_rotation, integrate_coupled,
+};
 use crate::so3::log;
 use nalgebra::{Matrix3, Vector3};
 
@@ -90,6 +92,71 @@ pub enum FeedForward {
     E67Literal,
     /// No feed-forward: `τ_FF = 0` (negative control).
     None,
+}
+
+impl FeedForward {
+    /// The variant of its parameter code: 0 \[S1\], 1 Lee, 2 E67 I-scaled, 3 E67 literal, 4 none.
+    pub fn from_code(code: i32) -> Option<Self> {
+        use FeedForward as F;
+        const BY_CODE: [FeedForward; 5] =
+            [F::S1, F::Lee, F::E67InertiaScaled, F::E67Literal, F::None];
+        usize::try_from(code)
+            .ok()
+            .and_then(|k| BY_CODE.get(k).copied())
+    }
+}
+
+/// The periodic test reference of physics.md §4.6: `ω_ref(t) = (A1 sin wt, A2 cos wt, A3)`.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct SinusoidalReference {
+    /// Amplitudes (A1, A2, A3) (rad/s).
+    pub amplitude: Vector3<f64>,
+    /// Angular frequency w (rad/s).
+    pub frequency: f64,
+}
+
+impl SinusoidalReference {
+    /// Largest internal step of [`SinusoidalReference::advance`] (s).
+    pub const MAX_STEP: f64 = 1e-4;
+
+    /// ω_ref(t) and ω̇_ref(t).
+    pub fn rates(&self, t: f64) -> (Vector3<f64>, Vector3<f64>) {
+        let (a, w) = (self.amplitude, self.frequency);
+        let (s, c) = (w * t).sin_cos();
+        (
+            Vector3::new(a.x * s, a.y * c, a.z),
+            Vector3::new(a.x * w * c, -a.y * w * s, 0.0),
+        )
+    }
+
+    /// The reference at t whose attitude is `attitude` = R_ref(t).
+    pub fn at(&self, attitude: Matrix3<f64>, t: f64) -> AttitudeReference {
+        let (angular_velocity, angular_acceleration) = self.rates(t);
+        AttitudeReference {
+            attitude,
+            angular_velocity,
+            angular_acceleration,
+        }
+    }
+
+    /// R_ref(t + h) from R_ref(t) = `attitude`: RKMK4 of `Ṙ_ref = R_ref ω_ref(t)^` in the
+    /// fewest equal steps of at most [`SinusoidalReference::MAX_STEP`] (physics.md §4.3).
+    pub fn advance(&self, attitude: Matrix3<f64>, t: f64, h: f64) -> Matrix3<f64> {
+        let n = ((h / Self::MAX_STEP - 1e-9).ceil() as usize).max(1);
+        let mut r = [BodyState {
+            attitude,
+            angular_velocity: Vector3::zeros(),
+        }];
+        let rate = |ts: f64, _: &[BodyState; 1]| {
+            [BodyRate {
+                body_velocity: self.rates(ts).0,
+                angular_acceleration: Vector3::zeros(),
+            }]
+        };
+        let config = StepConfig::default();
+        integrate_coupled(&mut r, t, h / n as f64, n, config, rate, |_, _, _| {});
+        r[0].attitude
+    }
 }
 
 /// Reference attitude motion with `Ṙ_ref = R_ref ω_ref^` (physics.md §4.6).
@@ -268,7 +335,7 @@ impl GeometricController {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::rigid_body::{BodyRate, SeedReading, StepConfig, integrate_coupled};
+    use crate::rigid_body::SeedReading;
     use approx::assert_relative_eq;
 
     const H: f64 = 1e-3;
@@ -430,5 +497,38 @@ mod tests {
         assert!(matches!(result, Err(AttitudeError::Input(_))));
         let message = result.unwrap_err().to_string();
         assert!(message.contains("attitude R"), "{message}");
+    }
+
+    #[test]
+    fn feed_forward_codes_follow_the_parameter_table() {
+        let codes: Vec<_> = (-1..=5).map(FeedForward::from_code).collect();
+        use FeedForward as F;
+        let expected = [None, Some(F::S1), Some(F::Lee), Some(F::E67InertiaScaled)];
+        let expected = [&expected[..], &[Some(F::E67Literal), Some(F::None), None]].concat();
+        assert_eq!(codes, expected);
+    }
+
+    /// With A1 = A2 = 0, ω_ref = (0, 0, A3) is constant: R_ref(t + h) = R_ref(t) exp(h A3 e_z^)
+    /// (physics.md §4.6), over a span of many internal steps and one shorter than a step.
+    #[test]
+    fn sinusoidal_reference_with_a_constant_rate_rotates_about_z() {
+        let reference = SinusoidalReference {
+            amplitude: Vector3::new(0.0, 0.0, 0.7),
+            frequency: 1.0,
+        };
+        let start = crate::so3::exp(&Vector3::new(0.3, -0.2, 0.1));
+        for h in [0.0123, 3e-5] {
+            let end = reference.advance(start, 0.4, h);
+            let exact = start * crate::so3::exp(&Vector3::new(0.0, 0.0, 0.7 * h));
+            assert_relative_eq!(end, exact, epsilon = 1e-12);
+        }
+        // ω̇_ref is the derivative of ω_ref (central difference, O(δ²)).
+        let full = SinusoidalReference {
+            amplitude: Vector3::new(0.5, 0.3, 0.2),
+            frequency: 1.3,
+        };
+        let (t, delta) = (0.8, 1e-5);
+        let slope = (full.rates(t + delta).0 - full.rates(t - delta).0) / (2.0 * delta);
+        assert_relative_eq!(slope, full.rates(t).1, epsilon = 1e-8);
     }
 }

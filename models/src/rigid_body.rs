@@ -42,6 +42,14 @@ pub enum RigidBodyError {
         /// Smallest eigenvalue found.
         min_eigenvalue: f64,
     },
+    /// Principal moments I1, I2, I3 that give no valid inertia ([`RigidBody::principal`]).
+    #[error("inertia = ({}, {}, {}) is not valid: {source}", moments[0], moments[1], moments[2])]
+    InvalidPrincipalMoments {
+        /// I1, I2, I3 as given.
+        moments: [f64; 3],
+        /// Why the diagonal inertia is rejected.
+        source: Box<RigidBodyError>,
+    },
     /// The spring stiffness is negative or not finite.
     #[error("spring stiffness k_s must be finite and >= 0 but was {0}")]
     InvalidSpringStiffness(f64),
@@ -367,6 +375,18 @@ impl RigidBody {
         })
     }
 
+    /// The body of principal moments `moments` = (I1, I2, I3) (kg·m²) with the spring `k_s`
+    /// towards R_n = 𝟙, as an FMU's parameters `inertia[1..3]`, `k_s` give it (physics.md §4.2).
+    pub fn principal(moments: [f64; 3], k_s: f64) -> Result<Self, RigidBodyError> {
+        let [i1, i2, i3] = moments;
+        let inertia =
+            Inertia::diagonal(i1, i2, i3).map_err(|e| RigidBodyError::InvalidPrincipalMoments {
+                moments,
+                source: Box::new(e),
+            })?;
+        Self::new(inertia, k_s, Matrix3::identity())
+    }
+
     /// A body without spring (physics.md §4.2, torque-free when τ = 0).
     pub fn free(inertia: Inertia) -> Self {
         Self {
@@ -496,6 +516,23 @@ impl RigidBody {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn principal_moments_build_the_diagonal_body_or_name_the_moments() {
+        let body = RigidBody::principal([1.0, 2.0, 3.0], 0.5).unwrap();
+        let expected = Matrix3::from_diagonal(&Vector3::new(1.0, 2.0, 3.0));
+        assert_eq!(body.inertia().matrix(), &expected);
+        assert_eq!(body.spring_stiffness(), 0.5);
+        let bad = RigidBody::principal([1.0, -2.0, 3.0], 0.0)
+            .unwrap_err()
+            .to_string();
+        assert!(
+            bad.starts_with("inertia = (1, -2, 3) is not valid: inertia must be positive definite"),
+            "{bad}"
+        );
+        let spring = RigidBody::principal([1.0, 1.0, 1.0], -1.0).unwrap_err();
+        assert_eq!(spring, RigidBodyError::InvalidSpringStiffness(-1.0));
+    }
     use crate::so3::orthogonality_error;
     use approx::assert_relative_eq;
 

@@ -116,6 +116,17 @@ pub enum Law {
     Dynamic,
 }
 
+impl Law {
+    /// The law of its parameter code `law`: 0 static (§6.3), 1 dynamic (§6.4).
+    pub fn from_code(code: i32) -> Result<Self, VcError> {
+        match code {
+            0 => Ok(Law::Static),
+            1 => Ok(Law::Dynamic),
+            _ => Err(bad_code("law", code, "0 (static) or 1 (dynamic)")),
+        }
+    }
+}
+
 /// Ball velocity estimator (physics.md §6.3, eq. (71)).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub enum VelocityEstimator {
@@ -131,6 +142,22 @@ pub enum VelocityEstimator {
     },
 }
 
+impl VelocityEstimator {
+    /// The estimator of its parameter code `estimator`: 0 first difference, 1 α–β with the
+    /// gains `alpha`, `beta` (checked by [`VcConfig::validate`]).
+    pub fn from_code(code: i32, alpha: f64, beta: f64) -> Result<Self, VcError> {
+        match code {
+            0 => Ok(VelocityEstimator::FirstDifference),
+            1 => Ok(VelocityEstimator::AlphaBeta { alpha, beta }),
+            _ => Err(bad_code(
+                "estimator",
+                code,
+                "0 (first difference) or 1 (alpha-beta)",
+            )),
+        }
+    }
+}
+
 /// Target passed to the planner (physics.md §6.5).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
 pub enum PlannerInterface {
@@ -139,6 +166,40 @@ pub enum PlannerInterface {
     HalfSum,
     /// `p_f = p_ref + T u` (the literal reading of \[S2\]; leaves an undamped period-2 velocity oscillation).
     Literal,
+}
+
+impl PlannerInterface {
+    /// The interface of its parameter code `interface`: 0 half-sum (§6.5), 1 literal.
+    pub fn from_code(code: i32) -> Result<Self, VcError> {
+        match code {
+            0 => Ok(PlannerInterface::HalfSum),
+            1 => Ok(PlannerInterface::Literal),
+            _ => Err(bad_code("interface", code, "0 (half-sum) or 1 (literal)")),
+        }
+    }
+}
+
+/// A count parameter (n_min, n_max, the latency r) given as an integer: `value` if it lies in
+/// `range`, else [`VcError::BadConfig`] naming it, `why` saying what it must be.
+pub fn count<T: TryFrom<i32> + PartialOrd>(
+    name: &'static str,
+    value: i32,
+    range: std::ops::RangeInclusive<T>,
+    why: &'static str,
+) -> Result<T, VcError> {
+    T::try_from(value)
+        .ok()
+        .filter(|n| range.contains(n))
+        .ok_or_else(|| bad_code(name, value, why))
+}
+
+/// The error of a rejected integer parameter.
+fn bad_code(name: &'static str, value: i32, why: &'static str) -> VcError {
+    VcError::BadConfig {
+        name,
+        value: value.into(),
+        why,
+    }
 }
 
 /// Target for the next segment, physics.md §6.5.
@@ -719,6 +780,39 @@ impl VisualController {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn parameter_codes_map_to_the_settings_and_name_a_bad_code() {
+        assert_eq!(Law::from_code(1), Ok(Law::Dynamic));
+        assert_eq!(
+            VelocityEstimator::from_code(1, 0.5, 0.1),
+            Ok(VelocityEstimator::AlphaBeta {
+                alpha: 0.5,
+                beta: 0.1
+            })
+        );
+        assert_eq!(
+            PlannerInterface::from_code(0),
+            Ok(PlannerInterface::HalfSum)
+        );
+        let message = PlannerInterface::from_code(2).unwrap_err().to_string();
+        assert_eq!(
+            message,
+            "visual controller: parameter interface = 2 is invalid (0 (half-sum) or 1 (literal))"
+        );
+        assert_eq!(count("latency", 15, 1..=15usize, "in 1..=15"), Ok(15));
+        for r in [-1, 0, 16] {
+            assert_eq!(
+                count("latency", r, 1..=15usize, "in 1..=15"),
+                Err(VcError::BadConfig {
+                    name: "latency",
+                    value: r.into(),
+                    why: "in 1..=15"
+                })
+            );
+        }
+        assert_eq!(count("n_min", 0, 0..=u32::MAX, ">= 1"), Ok(0));
+    }
     use crate::ball::{Ball, BallMode, BallParams};
     use crate::camera::{Camera, NoiseRng};
     use crate::delta::DeltaParams;

@@ -20,17 +20,13 @@
 
 use fmu_kit::{Model, ModelError, ModelInfo, Value, Values, Variable, export_fmi2, read};
 use models::attitude::{
-    AttitudeReference, ControlOutput, FeedForward, GeometricController, PdGains,
+    ControlOutput, FeedForward, GeometricController, PdGains, SinusoidalReference,
 };
 use models::observer::{CurvatureSign, Observer, ObserverDynamics, ObserverKind, attitude_error};
-use models::rigid_body::{
-    BodyRate, BodyState, Inertia, RigidBody, StepConfig, check_rotation, integrate_coupled,
-};
+use models::rigid_body::{BodyState, RigidBody, check_rotation};
 use models::so3::exp;
 use nalgebra::{Matrix3, Vector3};
 
-/// Largest internal step of the reference integration (s).
-const REF_MAX_STEP: f64 = 1e-4;
 const IDENTITY: &[f64] = &[1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0];
 
 fmu_kit::table! { TABLE {
@@ -59,15 +55,6 @@ fmu_kit::table! { TABLE {
     E_TRACK_OMEGA = real("e_track_omega", 67).sampled().depends_on(&[R_M, OMEGA_M]).unit("rad/s").desc("Norm of the control velocity error e_omega");
 }}
 
-/// Reference angular velocity and its derivative at t (physics.md §4.6 test reference).
-fn reference_rates(a: &Vector3<f64>, w: f64, t: f64) -> (Vector3<f64>, Vector3<f64>) {
-    let (s, c) = (w * t).sin_cos();
-    (
-        Vector3::new(a.x * s, a.y * c, a.z),
-        Vector3::new(a.x * w * c, -a.y * w * s, 0.0),
-    )
-}
-
 /// The controller, its observer and its reference.
 #[derive(Clone, Debug)]
 pub struct AttitudeController {
@@ -77,8 +64,7 @@ pub struct AttitudeController {
     latched: BodyState,
     substeps: usize,
     r_d: Matrix3<f64>,
-    amplitude: Vector3<f64>,
-    frequency: f64,
+    reference: SinusoidalReference,
     r_ref: Matrix3<f64>,
     t: f64,
     out: Option<ControlOutput>,
@@ -110,19 +96,7 @@ impl AttitudeController {
                 ..c.regulate(&r_m, &omega, &self.r_d)
             },
             1 => c.regulate(&r_m, &omega, &self.r_d),
-            _ => {
-                let (angular_velocity, angular_acceleration) =
-                    reference_rates(&self.amplitude, self.frequency, self.t);
-                c.track(
-                    &r_m,
-                    &omega,
-                    &AttitudeReference {
-                        attitude: self.r_ref,
-                        angular_velocity,
-                        angular_acceleration,
-                    },
-                )
-            }
+            _ => c.track(&r_m, &omega, &self.reference.at(self.r_ref, self.t)),
         };
         Ok((r_m, omega_m, out))
     }
@@ -151,22 +125,12 @@ impl Model for AttitudeController {
         if !(0..=2).contains(&mode) {
             return Err(format!("mode must be 0, 1 or 2, but was {mode}").into());
         }
-        let [i1, i2, i3] = p.reals(INERTIA);
-        let inertia = Inertia::diagonal(i1, i2, i3)
-            .map_err(|e| format!("inertia = ({i1}, {i2}, {i3}) is not valid: {e}"))?;
         let model =
-            RigidBody::new(inertia, p.real(K_S), Matrix3::identity()).map_err(|e| e.to_string())?;
+            RigidBody::principal(p.reals(INERTIA), p.real(K_S)).map_err(|e| e.to_string())?;
         let gains = PdGains::new(p.real(K_P), p.real(K_D)).map_err(|e| e.to_string())?;
-        use FeedForward as F;
-        let ff = [
-            (0, F::S1),
-            (1, F::Lee),
-            (2, F::E67InertiaScaled),
-            (3, F::E67Literal),
-        ];
-        let ff = [ff.as_slice(), &[(4, F::None)]].concat();
-        let ff = (p.choice(FEEDFORWARD, &ff))
-            .map_err(|k| format!("feedforward must be 0..=4, but was {k}"))?;
+        let k = p.integer(FEEDFORWARD);
+        let ff = FeedForward::from_code(k)
+            .ok_or_else(|| format!("feedforward must be 0..=4, but was {k}"))?;
         let sign = [(-1, CurvatureSign::Minus), (1, CurvatureSign::Plus)];
         let sign = (p.choice(CURVATURE_SIGN, &sign))
             .map_err(|k| format!("curvature_sign must be -1 or +1, but was {k}"))?;
@@ -201,8 +165,10 @@ impl Model for AttitudeController {
             latched: initial,
             substeps: substeps as usize,
             r_d: exp(&p.vector(R_D)),
-            amplitude: p.vector(REF_AMPLITUDE),
-            frequency: p.real(REF_FREQUENCY),
+            reference: SinusoidalReference {
+                amplitude: p.vector(REF_AMPLITUDE),
+                frequency: p.real(REF_FREQUENCY),
+            },
             r_ref: Matrix3::identity(),
             t: 0.0,
             out: None,
@@ -229,28 +195,7 @@ impl Model for AttitudeController {
                 }
             }
         }
-        let n = ((h / REF_MAX_STEP - 1e-9).ceil() as usize).max(1);
-        let (a, w) = (self.amplitude, self.frequency);
-        let mut r = [BodyState {
-            attitude: self.r_ref,
-            angular_velocity: Vector3::zeros(),
-        }];
-        let rate = |ts: f64, _: &[BodyState; 1]| {
-            [BodyRate {
-                body_velocity: reference_rates(&a, w, ts).0,
-                angular_acceleration: Vector3::zeros(),
-            }]
-        };
-        integrate_coupled(
-            &mut r,
-            t,
-            h / n as f64,
-            n,
-            StepConfig::default(),
-            rate,
-            |_, _, _| {},
-        );
-        self.r_ref = r[0].attitude;
+        self.r_ref = self.reference.advance(self.r_ref, t, h);
         self.t = t + h;
         Ok(())
     }

@@ -56,22 +56,11 @@ pub struct CameraFmu {
     captured: u64,
 }
 
-/// A frame in the FMU state: index, t_capture, u, v, d, valid.
-type SavedFrame = (u64, f64, f64, f64, f64, bool);
-
-fn saved(f: &Frame) -> SavedFrame {
-    let m = &f.measurement;
-    (f.index, f.t_capture, m.u, m.v, m.d, m.valid)
+fmu_kit::persist_fields! {
+    /// A frame in the FMU state: index, t_capture, then its measurement (u, v, d, valid).
+    pub SavedFrame(Frame) { index, t_capture, measurement: SavedMeasurement }
 }
-
-fn frame((index, t_capture, u, v, d, valid): SavedFrame) -> Frame {
-    let measurement = Measurement { u, v, d, valid };
-    Frame {
-        index,
-        t_capture,
-        measurement,
-    }
-}
+fmu_kit::persist_fields!(pub SavedMeasurement(Measurement) { u, v, d, valid });
 
 impl Model for CameraFmu {
     const INFO: ModelInfo = ModelInfo::periodic(
@@ -148,8 +137,8 @@ impl Model for CameraFmu {
 
     fn state(&self) -> Self::State {
         let rng = self.camera.rng().state();
-        let queue = self.queue.iter().map(saved).collect();
-        let released = self.released.as_ref().map(saved);
+        let queue = self.queue.iter().copied().map(SavedFrame).collect();
+        let released = self.released.map(SavedFrame);
         let spare = (rng.spare.is_some(), rng.spare.unwrap_or(0.0));
         (
             rng.counter,
@@ -177,8 +166,8 @@ impl Model for CameraFmu {
         let rng = NoiseRngState { counter, spare };
         self.camera.set_rng(NoiseRng::from_state(rng));
         self.captured = captured;
-        self.queue = queue.into_iter().map(frame).collect();
-        self.released = released.map(frame);
+        self.queue = queue.into_iter().map(|f| f.0).collect();
+        self.released = released.map(|f| f.0);
         Ok(())
     }
 }

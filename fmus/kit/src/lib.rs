@@ -157,6 +157,34 @@ macro_rules! state {
     };
 }
 
+/// A newtype over a struct of another crate (a `models` state) that [`Persist`]s it field by
+/// field in the order given, as the tuple of those fields: `fmu_kit::persist_fields!(pub
+/// SavedState(ModelState) { x, history });` declares `pub struct SavedState(pub ModelState)`.
+/// `field: Saved` writes a `Copy` field through the newtype `Saved` of another invocation.
+/// Every field of the struct is listed (the struct expression in `load` checks that).
+#[macro_export]
+macro_rules! persist_fields {
+    (@load $r:ident) => { $crate::Persist::load($r)? };
+    (@load $r:ident $via:ident) => { <$via as $crate::Persist>::load($r)?.0 };
+    ($(#[$meta:meta])* $vis:vis $name:ident($ty:ident) {
+        $($field:ident $(: $via:ident)?),+ $(,)?
+    }) => {
+        $(#[$meta])*
+        #[derive(Clone, Debug)]
+        $vis struct $name(#[doc = "The value saved."] pub $ty);
+        impl $crate::Persist for $name {
+            fn save(&self, w: &mut $crate::StateWriter) {
+                $($crate::Persist::save(&$($via)?(self.0.$field), w);)+
+            }
+            fn load(
+                r: &mut $crate::StateReader<'_>,
+            ) -> ::std::result::Result<Self, $crate::ModelError> {
+                Ok($name($ty { $($field: $crate::persist_fields!(@load r $($via)?)),+ }))
+            }
+        }
+    };
+}
+
 /// Export `$model` (a type implementing [`Model`]) as an FMI 2.0 Co-Simulation FMU whose
 /// modelIdentifier is the crate name. Use once per cdylib crate, at the crate root.
 #[macro_export]

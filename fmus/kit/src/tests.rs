@@ -1257,3 +1257,26 @@ fn state_writer_reader_round_trip() {
     long.u64(1 << 40);
     assert!(Vec::<f64>::load(&mut StateReader::new(&long.into_bytes())).is_err());
 }
+
+#[derive(Clone, Debug, PartialEq)]
+struct Foreign {
+    x: f64,
+    history: Vec<(f64, bool)>,
+}
+crate::persist_fields!(SavedForeign(Foreign) { x, history });
+
+#[test]
+fn persist_fields_writes_the_tuple_of_the_fields() {
+    let value = Foreign {
+        x: -2.5,
+        history: vec![(1.0, true), (2.0, false)],
+    };
+    let (mut w, mut tuple) = (StateWriter::new(), StateWriter::new());
+    SavedForeign(value.clone()).save(&mut w);
+    (value.x, value.history.clone()).save(&mut tuple);
+    let b = w.into_bytes();
+    assert_eq!(b, tuple.into_bytes());
+    let back = SavedForeign::load(&mut StateReader::new(&b)).unwrap();
+    assert_eq!(back.0, value);
+    assert!(SavedForeign::load(&mut StateReader::new(&b[..b.len() - 1])).is_err());
+}

@@ -12,7 +12,7 @@
 //! Defaults: the paddle of physics.md §4.1, I = diag(1.125, 1.125, 2.25)·1e-4 kg.m2, no spring.
 
 use fmu_kit::{Model, ModelError, ModelInfo, Unit, Value, Values, Variable, export_fmi2, read};
-use models::rigid_body::{BodyState, Inertia, Integrator, RigidBody, StepConfig};
+use models::rigid_body::{BodyState, Integrator, RigidBody, StepConfig};
 use models::so3::exp;
 use nalgebra::{Matrix3, Vector3};
 
@@ -54,11 +54,8 @@ impl Model for RigidBodyFmu {
     type State = (Matrix3<f64>, Vector3<f64>);
 
     fn new(p: &Values) -> Result<Self, ModelError> {
-        let [i1, i2, i3] = p.reals(INERTIA);
-        let inertia = Inertia::diagonal(i1, i2, i3)
-            .map_err(|e| format!("inertia = ({i1}, {i2}, {i3}) is not valid: {e}"))?;
         let body =
-            RigidBody::new(inertia, p.real(K_S), Matrix3::identity()).map_err(|e| e.to_string())?;
+            RigidBody::principal(p.reals(INERTIA), p.real(K_S)).map_err(|e| e.to_string())?;
         let integrator = match p.integer(INTEGRATOR) {
             0 => Integrator::Rkmk4,
             1 => Integrator::LieEuler,

@@ -36,7 +36,7 @@ use models::camera::{CameraError, CameraParams, Frame, Measurement};
 use models::delta::{Delta, DeltaParams};
 use models::visual_control::{
     Law, PlannerInterface, VcConfig, VcError, VcInput, VcOutput, VcState, VcStatus,
-    VelocityEstimator, VisualController, Workspace,
+    VelocityEstimator, VisualController, Workspace, count,
 };
 use nalgebra::Vector3;
 
@@ -102,72 +102,52 @@ pub struct VisualControllerFmu {
 }
 
 /// What the FMU shows of a tick's `VcOutput`: p_f, u_cmd, e_hat (0 without an estimate), n
-/// and the status.
-#[derive(Clone, Copy, Debug)]
-struct Shown(Vector3<f64>, Vector3<f64>, Vector3<f64>, u32, VcStatus);
+/// and the status code.
+type Shown = (V3, V3, V3, u32, i32);
 
-impl Shown {
-    fn of(o: &VcOutput) -> Self {
-        Shown(o.p_f, o.u, o.e_hat.unwrap_or_default(), o.n, o.status)
-    }
+fn shown(o: &VcOutput) -> Shown {
+    (
+        o.p_f,
+        o.u,
+        o.e_hat.unwrap_or_default(),
+        o.n,
+        o.status.code(),
+    )
 }
 
-fn renamed(name: &str) -> &str {
-    match name {
-        "workspace" => "workspace_radius, workspace_z_min < workspace_z_max",
-        _ => variable_name(name),
-    }
-}
-
+/// A rejected setting named as in the variable table; any other error as is.
 fn vc_error(e: VcError) -> ModelError {
+    let workspace = "workspace_radius, workspace_z_min < workspace_z_max";
     match e {
-        VcError::BadConfig { name, value, why } => bad(renamed(name), value, why),
+        VcError::BadConfig {
+            name: "workspace",
+            value,
+            why,
+        } => bad(workspace, value, why),
+        VcError::BadConfig { name, value, why } => bad(variable_name(name), value, why),
         VcError::Camera {
-            source: CameraError::BadParameter { name, value, why },
+            source: e @ CameraError::BadParameter { .. },
             ..
-        } => bad(renamed(name), value, why),
+        } => camera::error(e),
         other => ModelError::new(other.to_string()),
     }
 }
 
-/// The settings of the table (physics.md §2.1, §6.2–§6.5).
-fn settings(v: &Values) -> Result<(DeltaParams, VcConfig), ModelError> {
+/// The settings of the table (physics.md §2.1, §6.2–§6.5), errors named by `models`.
+fn settings(v: &Values) -> Result<(DeltaParams, VcConfig), VcError> {
     let robot = robot::with_thresholds(robot::params(v, 0), v, EPS_S);
-    let r = v.integer(LATENCY);
-    let latency = usize::try_from(r)
-        .ok()
-        .filter(|r| (1..=15).contains(r))
-        .ok_or_else(|| bad("latency", r, "in 1..=15"))?;
-    let [n_min, n_max] = [N_MIN, N_MAX].map(|var| {
-        u32::try_from(v.integer(var)).map_err(|_| bad(var.name, v.integer(var), ">= 1"))
-    });
-    let estimator = [
-        VelocityEstimator::FirstDifference,
-        VelocityEstimator::AlphaBeta {
-            alpha: v.real(ALPHA),
-            beta: v.real(BETA),
-        },
-    ];
+    let latency = count("latency", v.integer(LATENCY), 1..=15, "in 1..=15")?;
+    let [alpha, beta] = v.reals([ALPHA.vr, BETA.vr]);
     let [radius, z_min, z_max] = v.reals([WS_RADIUS.vr, WS_Z_MIN.vr, WS_Z_MAX.vr]);
-    let law = (v.choice(LAW, &[(0, Law::Static), (1, Law::Dynamic)]))
-        .map_err(|i| bad("law", i, "0 (static) or 1 (dynamic)"))?;
-    let estimator = (v.choice(ESTIMATOR, &[(0, estimator[0]), (1, estimator[1])]))
-        .map_err(|i| bad("estimator", i, "0 (first difference) or 1 (alpha-beta)"))?;
-    let interfaces = [
-        (0, PlannerInterface::HalfSum),
-        (1, PlannerInterface::Literal),
-    ];
-    let interface = (v.choice(INTERFACE, &interfaces))
-        .map_err(|i| bad("interface", i, "0 (half-sum) or 1 (literal)"))?;
     let config = VcConfig {
-        law,
+        law: Law::from_code(v.integer(LAW))?,
+        estimator: VelocityEstimator::from_code(v.integer(ESTIMATOR), alpha, beta)?,
+        interface: PlannerInterface::from_code(v.integer(INTERFACE))?,
+        n_min: count("n_min", v.integer(N_MIN), 0..=u32::MAX, ">= 1")?,
+        n_max: count("n_max", v.integer(N_MAX), 0..=u32::MAX, ">= 1")?,
         p_star: v.vector(P_STAR),
-        n_min: n_min?,
-        n_max: n_max?,
         v_max: v.real(V_MAX),
         qdot_max: v.real(QDOT_MAX),
-        estimator,
-        interface,
         camera: CameraParams {
             latency,
             ..camera::params(v, CAMERA)
@@ -186,18 +166,13 @@ impl VisualControllerFmu {
     /// The tick at t with the current inputs, from the state before t (physics.md §6.3–§6.5).
     fn tick(&self, v: &Values, t: f64) -> Result<(VisualController, VcOutput), ModelError> {
         let [u, vv, d, t_capture] = v.reals([U.vr, V.vr, D.vr, T_CAPTURE.vr]);
-        let measurement = Measurement {
-            u,
-            v: vv,
-            d,
-            valid: v.boolean(VALID),
-        };
+        let valid = v.boolean(VALID);
         let input = VcInput {
             t,
             frame: Some(Frame {
                 index: 0,
                 t_capture,
-                measurement,
+                measurement: Measurement { u, v: vv, d, valid },
             }),
             theta: v.vector(THETA),
             p_ref: v.vector(P_REF),
@@ -229,18 +204,15 @@ impl Model for VisualControllerFmu {
     ];
 
     /// The controller's state and the outputs shown.
-    type State = (SavedState, Option<SavedOutput>);
+    type State = (SavedState, Option<Shown>);
 
     fn new(v: &Values) -> Result<Self, ModelError> {
         fmu_support::period(v, PERIOD)?;
-        let (robot, config) = settings(v)?;
-        let delta = robot::delta(robot)?;
-        let vc = VisualController::new(config).map_err(vc_error)?;
-        let v_star = v.vector(V_STAR);
+        let (robot, config) = settings(v).map_err(vc_error)?;
         Ok(VisualControllerFmu {
-            delta,
-            vc,
-            v_star,
+            delta: robot::delta(robot)?,
+            vc: VisualController::new(config).map_err(vc_error)?,
+            v_star: v.vector(V_STAR),
             out: None,
         })
     }
@@ -253,7 +225,7 @@ impl Model for VisualControllerFmu {
         }
         // t is the master's time k/R of this point exactly (the kit's tick clock).
         match self.tick(v, t) {
-            Ok((_, out)) => self.out = Some(Shown::of(&out)),
+            Ok((_, out)) => self.out = Some(shown(&out)),
             // Inputs that give no tick yet (the last frame again, read right after a step):
             // keep the last outputs; fmi2DoStep reports the error if the inputs keep it.
             Err(_) if self.out.is_some() => {}
@@ -267,63 +239,43 @@ impl Model for VisualControllerFmu {
         self.vc = vc;
         // The last tick computed: what reads at t + h show until new inputs give a new tick
         // (a Jacobi master reads before it sets them; the frame is then the consumed one).
-        self.out = Some(Shown::of(&out));
+        self.out = Some(shown(&out));
         Ok(())
     }
 
     fn get(&self, vr: u32) -> Option<Value> {
-        let Shown(p_f, u, e_hat, n, status) = self.out?;
+        let (p_f, u, e_hat, n, status) = self.out?;
         read!(vr;
             P_F => p_f,
             U_CMD => u,
             N => i32::try_from(n).ok(),
-            STATUS => status.code(),
+            STATUS => status,
             E_HAT => e_hat,
-            HOLD => matches!(status, VcStatus::Hold(_)),
+            HOLD => matches!(VcStatus::from_code(status), Some(VcStatus::Hold(_))),
         )
     }
 
     fn state(&self) -> Self::State {
-        let s = self.vc.state();
-        let state = (s.p_star, s.last_frame, s.estimate, s.poses, s.started);
-        let out = self.out.map(|o| (o.0, o.1, o.2, o.3, o.4.code()));
-        (state, out)
+        (SavedState(self.vc.state()), self.out)
     }
 
     fn restore(&mut self, (state, out): Self::State) -> Result<(), ModelError> {
-        let (p_star, last_frame, estimate, poses, started) = state;
-        let state = VcState {
-            p_star,
-            last_frame,
-            estimate,
-            poses,
-            started,
-        };
-        self.vc.restore(&state).map_err(vc_error)?;
-        self.out = match out {
-            None => None,
-            Some((p_f, u, e_hat, n, code)) => {
-                let status = VcStatus::from_code(code).ok_or_else(|| {
-                    ModelError::new(format!("serialized FMU state: bad status {code}"))
-                })?;
-                Some(Shown(p_f, u, e_hat, n, status))
-            }
-        };
+        self.vc.restore(&state.0).map_err(vc_error)?;
+        if let Some((.., code)) = out
+            && VcStatus::from_code(code).is_none()
+        {
+            return Err(format!("serialized FMU state: bad status {code}").into());
+        }
+        self.out = out;
         Ok(())
     }
 }
 
-/// `VcState` (physics.md §6.2–§6.4): p*, the last frame (t, p), the estimate (p̂, v̂), the
-/// poses (t, ^W p_C), started.
-type SavedState = (
-    V3,
-    Option<(f64, V3)>,
-    Option<(V3, V3)>,
-    Vec<(f64, V3)>,
-    bool,
-);
-/// `Shown`, the status as its code.
-type SavedOutput = (V3, V3, V3, u32, i32);
+fmu_kit::persist_fields! {
+    /// `VcState` (physics.md §6.2–§6.4): p*, the last frame (t, p), the estimate (p̂, v̂), the
+    /// poses (t, ^W p_C), started.
+    pub SavedState(VcState) { p_star, last_frame, estimate, poses, started }
+}
 type V3 = Vector3<f64>;
 
 #[cfg(test)]
@@ -332,23 +284,12 @@ mod tests {
 
     #[test]
     fn start_values_are_the_models_defaults() {
-        let (robot, config) =
-            settings(&Values::from_starts(VisualControllerFmu::VARIABLES)).expect("valid");
+        let v = Values::from_starts(VisualControllerFmu::VARIABLES);
+        let (robot, config) = settings(&v).expect("valid");
         assert_eq!(robot, DeltaParams::default());
         assert_eq!(config, VcConfig::default());
-        // Option A of physics.md §6.3 (not a field of the models' default).
-        let ab = VelocityEstimator::AlphaBeta {
-            alpha: 0.5,
-            beta: 0.1,
-        };
-        let v = Values::from_starts(VisualControllerFmu::VARIABLES);
-        assert_eq!(
-            VelocityEstimator::AlphaBeta {
-                alpha: v.real(ALPHA),
-                beta: v.real(BETA)
-            },
-            ab
-        );
+        // Option A of physics.md §6.3 (not a field of the models' default): α = 0.5, β = 0.1.
+        assert_eq!([v.real(ALPHA), v.real(BETA)], [0.5, 0.1]);
         let delta = Delta::new(robot).expect("default robot");
         assert_eq!(
             delta
