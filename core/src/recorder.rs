@@ -4,13 +4,16 @@
 //! `finish` on every exit path. [`CsvRecorder`] streams FMPy-readable CSV; [`MemoryRecorder`]
 //! keeps columns for tests and plots.
 //!
+//! Floats are printed by `zmij` (shortest round-trip digits, Schubfach/yy), laid out as Rust's
+//! `{}` / `{:e}` would: see [`push_f64`].
+//!
 //! String variables are recorded only when `--signals` names them (by name or glob): the
 //! default selection is every non-String output ([`unrecorded_strings`] lists what it leaves
 //! out). In the CSV a String field is quoted per RFC 4180 when it holds a comma, a quote, CR or
 //! LF, with quotes doubled.
 
 use std::collections::{HashMap, HashSet};
-use std::fmt::Write as _;
+
 use std::fs::File;
 use std::io::{BufWriter, Write};
 use std::path::{Path, PathBuf};
@@ -66,6 +69,18 @@ pub trait Recorder {
     /// One row: time, s; one number per signal (NaN for a String signal); and the text of
     /// each String signal, in signal order.
     fn sample(&mut self, time: f64, values: &[f64], strings: &[String]) -> Result<(), RecordError>;
+    /// The same row with its instant as the exact tick count after the start (what the runner
+    /// calls); recorders that do not keep the tick leave this to [`Self::sample`].
+    fn sample_at(
+        &mut self,
+        tick: u64,
+        time: f64,
+        values: &[f64],
+        strings: &[String],
+    ) -> Result<(), RecordError> {
+        let _ = tick;
+        self.sample(time, values, strings)
+    }
     /// Last call, on every exit path: flush.
     fn finish(&mut self) -> Result<(), RecordError>;
     /// Puts the rows so far where they survive the process (called before fmi2Terminate at
@@ -224,16 +239,98 @@ pub fn strings_left_out(system: &System) -> Option<String> {
     ))
 }
 
-/// Appends `x` in the shortest text that parses back to the same f64 (Rust's float
-/// formatting round-trips); exponent form outside [1e-5, 1e16) to keep lines short.
-pub fn write_f64(line: &mut String, x: f64) {
+/// Appends `x` in the shortest text that parses back to the same f64: the digits are zmij's,
+/// the layout today's (Rust's `{x}` in [1e-5, 1e16) and for 0, `{x:e}` outside, so `1`, `-0`,
+/// `0.00001`, `1e16`, `2.5e-7`, `NaN`, `inf`). zmij writes `1.0`, `1e+16` and `1.5e-7` there:
+/// only the `.0` and the `+` are dropped, and the digits are moved when its decimal/exponent
+/// choice differs from ours.
+pub fn push_f64(out: &mut Vec<u8>, x: f64) {
+    if !x.is_finite() {
+        out.extend_from_slice(match x {
+            f64::INFINITY => b"inf",
+            f64::NEG_INFINITY => b"-inf",
+            _ => b"NaN",
+        });
+        return;
+    }
+    let mut buf = zmij::Buffer::new();
+    let text = buf.format_finite(x).as_bytes();
     let a = x.abs();
-    // Writing into a String cannot fail.
-    let _ = if a == 0.0 || (1e-5..1e16).contains(&a) || !a.is_finite() {
-        write!(line, "{x}")
-    } else {
-        write!(line, "{x:e}")
+    let decimal = a == 0.0 || (1e-5..1e16).contains(&a);
+    let (mantissa, exponent) = match text.iter().position(|&b| b == b'e') {
+        Some(e) => (&text[..e], Some(&text[e + 1..])),
+        None => (text, None),
     };
+    let mantissa = mantissa.strip_suffix(b".0").unwrap_or(mantissa);
+    match (exponent, decimal) {
+        (None, true) => out.extend_from_slice(mantissa),
+        (Some(exp), false) => {
+            out.extend_from_slice(mantissa);
+            out.push(b'e');
+            out.extend_from_slice(exp.strip_prefix(b"+").unwrap_or(exp));
+        }
+        _ => relayout(out, mantissa, exponent, decimal),
+    }
+}
+
+/// Writes the number `mantissa` x 10^`exponent` (zmij's text) with the same digits in the
+/// other layout: plain decimal when `decimal`, else `d.ddde±n`. Only digits move here; no
+/// rounding, so the value is the one zmij printed.
+fn relayout(out: &mut Vec<u8>, mantissa: &[u8], exponent: Option<&[u8]>, decimal: bool) {
+    let (negative, mantissa) = match mantissa.strip_prefix(b"-") {
+        Some(m) => (true, m),
+        None => (false, mantissa),
+    };
+    let exp: i32 = exponent
+        .and_then(|e| std::str::from_utf8(e).ok())
+        .and_then(|e| e.parse().ok())
+        .unwrap_or(0);
+    // digits d1 d2 ... dn with the point after `point` of them: value = 0.d1..dn x 10^point.
+    let (int, frac) = match mantissa.iter().position(|&b| b == b'.') {
+        Some(p) => (&mantissa[..p], &mantissa[p + 1..]),
+        None => (mantissa, &[][..]),
+    };
+    let mut digits: Vec<u8> = int.iter().chain(frac).copied().collect();
+    let mut point = int.len() as i32 + exp;
+    let lead = digits.iter().take_while(|&&d| d == b'0').count();
+    digits.drain(..lead.min(digits.len().saturating_sub(1)));
+    point -= lead as i32;
+    while digits.len() > 1 && digits.last() == Some(&b'0') {
+        digits.pop();
+    }
+    if negative {
+        out.push(b'-');
+    }
+    if decimal {
+        if point <= 0 {
+            out.extend_from_slice(b"0.");
+            out.extend(std::iter::repeat_n(b'0', (-point) as usize));
+            out.extend_from_slice(&digits);
+        } else if point as usize >= digits.len() {
+            out.extend_from_slice(&digits);
+            out.extend(std::iter::repeat_n(b'0', point as usize - digits.len()));
+        } else {
+            out.extend_from_slice(&digits[..point as usize]);
+            out.push(b'.');
+            out.extend_from_slice(&digits[point as usize..]);
+        }
+    } else {
+        out.push(digits[0]);
+        if digits.len() > 1 {
+            out.push(b'.');
+            out.extend_from_slice(&digits[1..]);
+        }
+        out.push(b'e');
+        out.extend_from_slice((point - 1).to_string().as_bytes());
+    }
+}
+
+/// [`push_f64`] onto a String (messages: `load` quotes values with it).
+pub fn write_f64(line: &mut String, x: f64) {
+    let mut bytes = Vec::with_capacity(32);
+    push_f64(&mut bytes, x);
+    // push_f64 writes ASCII only.
+    line.push_str(std::str::from_utf8(&bytes).unwrap_or("NaN"));
 }
 
 /// A CSV field, quoted when it holds a comma, quote or line break (RFC 4180): `R[1,2]`.
@@ -247,6 +344,22 @@ pub fn push_field(line: &mut String, field: &str) {
     }
 }
 
+/// [`push_field`] onto bytes.
+fn push_field_bytes(line: &mut Vec<u8>, field: &str) {
+    if field.contains([',', '"', '\n', '\r']) {
+        line.push(b'"');
+        for b in field.bytes() {
+            if b == b'"' {
+                line.push(b'"');
+            }
+            line.push(b);
+        }
+        line.push(b'"');
+    } else {
+        line.extend_from_slice(field.as_bytes());
+    }
+}
+
 /// Streams `time,comp.var,...` rows to a file. Each row is formatted whole before it is
 /// written, and the buffer is flushed by `finish` and on drop, so the file ends with
 /// complete rows on every exit path.
@@ -254,7 +367,8 @@ pub fn push_field(line: &mut String, field: &str) {
 pub struct CsvRecorder {
     path: PathBuf,
     out: BufWriter<File>,
-    line: String,
+    /// The row being built, reused.
+    line: Vec<u8>,
     /// Per signal: whether it is a String one (written as text).
     text: Vec<bool>,
 }
@@ -269,7 +383,7 @@ impl CsvRecorder {
         Ok(Self {
             path: path.to_path_buf(),
             out: BufWriter::with_capacity(1 << 16, file),
-            line: String::with_capacity(1024),
+            line: Vec::with_capacity(1024),
             text: Vec::new(),
         })
     }
@@ -285,34 +399,30 @@ impl CsvRecorder {
 impl Recorder for CsvRecorder {
     fn start(&mut self, signals: &[Signal]) -> Result<(), RecordError> {
         self.line.clear();
-        self.line.push_str("time");
+        self.line.extend_from_slice(b"time");
         for s in signals {
-            self.line.push(',');
-            push_field(&mut self.line, &s.name);
+            self.line.push(b',');
+            push_field_bytes(&mut self.line, &s.name);
         }
         self.text = signals.iter().map(|s| s.ty == VarType::String).collect();
-        self.line.push('\n');
-        self.out
-            .write_all(self.line.as_bytes())
-            .map_err(|e| self.io(e))
+        self.line.push(b'\n');
+        self.out.write_all(&self.line).map_err(|e| self.io(e))
     }
 
     fn sample(&mut self, time: f64, values: &[f64], strings: &[String]) -> Result<(), RecordError> {
         self.line.clear();
-        write_f64(&mut self.line, time);
+        push_f64(&mut self.line, time);
         let mut texts = strings.iter();
         for (&v, &text) in values.iter().zip(&self.text) {
-            self.line.push(',');
+            self.line.push(b',');
             if text {
-                push_field(&mut self.line, texts.next().map_or("", String::as_str));
+                push_field_bytes(&mut self.line, texts.next().map_or("", String::as_str));
             } else {
-                write_f64(&mut self.line, v);
+                push_f64(&mut self.line, v);
             }
         }
-        self.line.push('\n');
-        self.out
-            .write_all(self.line.as_bytes())
-            .map_err(|e| self.io(e))
+        self.line.push(b'\n');
+        self.out.write_all(&self.line).map_err(|e| self.io(e))
     }
 
     fn finish(&mut self) -> Result<(), RecordError> {
@@ -391,6 +501,15 @@ impl<R: Recorder + ?Sized> Recorder for Box<R> {
     fn sample(&mut self, time: f64, values: &[f64], strings: &[String]) -> Result<(), RecordError> {
         (**self).sample(time, values, strings)
     }
+    fn sample_at(
+        &mut self,
+        tick: u64,
+        time: f64,
+        values: &[f64],
+        strings: &[String],
+    ) -> Result<(), RecordError> {
+        (**self).sample_at(tick, time, values, strings)
+    }
     fn finish(&mut self) -> Result<(), RecordError> {
         (**self).finish()
     }
@@ -405,6 +524,15 @@ impl<R: Recorder + ?Sized> Recorder for &mut R {
     }
     fn sample(&mut self, time: f64, values: &[f64], strings: &[String]) -> Result<(), RecordError> {
         (**self).sample(time, values, strings)
+    }
+    fn sample_at(
+        &mut self,
+        tick: u64,
+        time: f64,
+        values: &[f64],
+        strings: &[String],
+    ) -> Result<(), RecordError> {
+        (**self).sample_at(tick, time, values, strings)
     }
     fn finish(&mut self) -> Result<(), RecordError> {
         (**self).finish()
@@ -427,6 +555,17 @@ impl Recorder for Tee<'_> {
     fn sample(&mut self, time: f64, values: &[f64], strings: &[String]) -> Result<(), RecordError> {
         self.0.sample(time, values, strings)?;
         self.1.sample(time, values, strings)
+    }
+
+    fn sample_at(
+        &mut self,
+        tick: u64,
+        time: f64,
+        values: &[f64],
+        strings: &[String],
+    ) -> Result<(), RecordError> {
+        self.0.sample_at(tick, time, values, strings)?;
+        self.1.sample_at(tick, time, values, strings)
     }
 
     fn finish(&mut self) -> Result<(), RecordError> {
@@ -559,6 +698,153 @@ mod tests {
         push_field(&mut line, "rb.R[1,2]");
         assert_eq!(line, "\"rb.R[1,2]\"");
         std::fs::remove_dir_all(&dir).unwrap();
+    }
+
+    /// The formatting before zmij (core::fmt), the reference for the layout.
+    fn fmt_reference(x: f64) -> String {
+        let a = x.abs();
+        if a == 0.0 || (1e-5..1e16).contains(&a) || !a.is_finite() {
+            format!("{x}")
+        } else {
+            format!("{x:e}")
+        }
+    }
+
+    /// Many f64: random bit patterns (fixed seed), subnormals, zeros, integers, extremes and
+    /// the neighbours of every power of ten, each with both signs.
+    fn many_f64() -> Vec<f64> {
+        let mut v = vec![
+            0.0,
+            1.0,
+            0.1,
+            0.5,
+            1.0 / 3.0,
+            1e-5,
+            1e16,
+            1e15,
+            9007199254740993.0,
+            123456.789,
+            f64::MIN_POSITIVE,
+            f64::MAX,
+            f64::EPSILON,
+            f64::from_bits(1),
+            f64::from_bits(0x000f_ffff_ffff_ffff),
+            1e300,
+            1e-300,
+            5e-324,
+            f64::INFINITY,
+            f64::NAN,
+        ];
+        let mut state = 0x9e37_79b9_7f4a_7c15_u64;
+        let mut next = move || {
+            // xorshift64*: reproducible, no dependency.
+            state ^= state >> 12;
+            state ^= state << 25;
+            state ^= state >> 27;
+            state.wrapping_mul(0x2545_f491_4f6c_dd1d)
+        };
+        for _ in 0..200_000 {
+            v.push(f64::from_bits(next()));
+        }
+        for _ in 0..20_000 {
+            v.push(f64::from_bits(next() & 0x000f_ffff_ffff_ffff)); // subnormal
+            v.push((next() % 100_000_000) as f64); // integer
+            v.push((next() >> 11) as f64); // up to 2^53
+            v.push((next() % 2_000_000) as f64 / 2000.0); // a 0.5 ms grid time
+        }
+        for e in -330..=310 {
+            let p: f64 = format!("1e{e}").parse().unwrap();
+            v.extend([
+                p,
+                p.next_up(),
+                p.next_down(),
+                2.5 * p,
+                9.999999999999999 * p,
+            ]);
+        }
+        for i in 0..64 {
+            v.push(f64::from_bits(1 << i));
+            v.push(2f64.powi(i - 32));
+        }
+        let negated: Vec<f64> = v.iter().map(|x| -x).collect();
+        v.extend(negated);
+        v
+    }
+
+    /// zmij and core::fmt differ only when x lies exactly halfway between two shortest
+    /// decimals: zmij (like ryu) takes the even last digit, core::fmt the upper one. Checks
+    /// that this is the case: same layout and length, last digits one apart, and x's exact
+    /// expansion is the midpoint (their digits and a 5).
+    fn assert_tie(x: f64, ours: &str, reference: &str) {
+        let why = format!(
+            "bits {:#018x}: zmij {ours}, core::fmt {reference}",
+            x.to_bits()
+        );
+        assert_eq!(ours.len(), reference.len(), "{why}");
+        let split = |t: &str| {
+            let (m, e) = t.split_once('e').unwrap_or((t, ""));
+            (m.to_string(), e.to_string())
+        };
+        let ((m1, e1), (m2, e2)) = (split(ours), split(reference));
+        assert_eq!(e1, e2, "{why}");
+        assert_eq!(m1[..m1.len() - 1], m2[..m2.len() - 1], "{why}");
+        let (d1, d2) = (m1.as_bytes()[m1.len() - 1], m2.as_bytes()[m2.len() - 1]);
+        assert_eq!(d1 % 2, 0, "zmij's tie is to even: {why}");
+        assert_eq!(d1.abs_diff(d2), 1, "{why}");
+        // The exact value: every significant digit (a double has at most 767).
+        let exact = format!("{:.800e}", x.abs());
+        let (digits, _) = exact.split_once('e').unwrap();
+        let digits: String = digits.chars().filter(char::is_ascii_digit).collect();
+        let digits = digits.trim_end_matches('0');
+        let shortest: String = m1.chars().filter(char::is_ascii_digit).collect();
+        let shortest = shortest.trim_start_matches('0');
+        let low = shortest[..shortest.len() - 1].to_string() + &(d1.min(d2) as char).to_string();
+        assert_eq!(digits, format!("{low}5"), "{why}");
+    }
+
+    #[test]
+    fn zmij_text_round_trips_and_is_todays_text() {
+        let mut line = Vec::new();
+        let (mut checked, mut ties) = (0, 0);
+        for x in many_f64() {
+            line.clear();
+            push_f64(&mut line, x);
+            let text = std::str::from_utf8(&line).unwrap();
+            let back: f64 = text.parse().unwrap();
+            if x.is_nan() {
+                assert!(back.is_nan(), "{text}");
+            } else {
+                assert_eq!(back.to_bits(), x.to_bits(), "{x:e} printed as {text}");
+            }
+            let reference = fmt_reference(x);
+            if text != reference {
+                assert_tie(x, text, &reference);
+                ties += 1;
+            }
+            checked += 1;
+        }
+        assert!(checked > 500_000, "{checked}");
+        // Ties are rare (about 1 in 10^4 random bit patterns, never in a demo CSV).
+        assert!(ties * 1000 < checked, "{ties} ties in {checked}");
+        eprintln!("{ties} ties in {checked} values");
+        let mut s = String::from("x = ");
+        write_f64(&mut s, -2.5e-7);
+        assert_eq!(s, "x = -2.5e-7");
+    }
+
+    #[test]
+    fn relayout_moves_digits_only() {
+        let text = |m: &str, e: Option<&str>, decimal| {
+            let mut out = Vec::new();
+            relayout(&mut out, m.as_bytes(), e.map(str::as_bytes), decimal);
+            String::from_utf8(out).unwrap()
+        };
+        assert_eq!(text("1.5", Some("-5"), true), "0.000015");
+        assert_eq!(text("1", Some("15"), true), "1000000000000000");
+        assert_eq!(text("-1.25", Some("2"), true), "-125");
+        assert_eq!(text("10000000000000000", None, false), "1e16");
+        assert_eq!(text("0.0000015", None, false), "1.5e-6");
+        assert_eq!(text("-123.45", None, false), "-1.2345e2");
     }
 
     #[test]

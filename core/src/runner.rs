@@ -1128,7 +1128,7 @@ impl Runner {
                 Slot::ConstStr(j) => text(&self.const_strs[j]),
             };
         }
-        recorder.sample(t, &self.row, &self.text_row)?;
+        recorder.sample_at(self.k, t, &self.row, &self.text_row)?;
         self.stats.samples += 1;
         Ok(())
     }
