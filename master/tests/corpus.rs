@@ -681,6 +681,38 @@ fn md_simple_bytes() -> &'static [u8] {
     MD.get_or_init(|| util::md_simple("m")).as_bytes()
 }
 
+/// The checks every corpus case makes of how mrsim ended: the exit code, no panic, and one
+/// `mrsim: error:` line holding every one of `words`.
+fn exit_problems(o: &Outcome, code: i32, words: &[&str]) -> Vec<String> {
+    let mut problems = Vec::new();
+    if o.code != Some(code) {
+        problems.push(format!(
+            "exit code {:?} (signal {:?}), expected {code}",
+            o.code, o.signal
+        ));
+    }
+    if o.stderr.contains("panicked") {
+        problems.push("stderr contains `panicked`".into());
+    }
+    let errors: Vec<&str> = o
+        .stderr
+        .lines()
+        .filter(|l| l.starts_with("mrsim: error:"))
+        .collect();
+    match errors.as_slice() {
+        [line] => {
+            eprintln!("     {line}");
+            for w in words {
+                if !line.contains(w) {
+                    problems.push(format!("`{w}` missing from the error line"));
+                }
+            }
+        }
+        _ => problems.push(format!("{} `mrsim: error:` lines", errors.len())),
+    }
+    problems
+}
+
 /// What one run of the binary gave.
 struct Outcome {
     code: Option<i32>,
@@ -835,31 +867,7 @@ fn check(
             o.peak_kb as f64 / 1024.0
         );
     }
-    if o.code != Some(case.code) {
-        problems.push(format!(
-            "exit code {:?} (signal {:?}), expected {}",
-            o.code, o.signal, case.code
-        ));
-    }
-    if o.stderr.contains("panicked") {
-        problems.push("stderr contains `panicked`".into());
-    }
-    let errors: Vec<&str> = o
-        .stderr
-        .lines()
-        .filter(|l| l.starts_with("mrsim: error:"))
-        .collect();
-    match errors.as_slice() {
-        [line] => {
-            eprintln!("     {line}");
-            for w in case.words {
-                if !line.contains(w) {
-                    problems.push(format!("`{w}` missing from the error line"));
-                }
-            }
-        }
-        _ => problems.push(format!("{} `mrsim: error:` lines", errors.len())),
-    }
+    problems.extend(exit_problems(&o, case.code, case.words));
     if let Some(t) = case.fails_at {
         if let Err(e) = check_csv(&partial, t) {
             problems.push(e);

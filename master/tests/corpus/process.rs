@@ -105,32 +105,7 @@ fn staged_rows(csv: &Path) -> usize {
 
 /// The corpus checks on one outcome; the problems found.
 fn problems(o: &Outcome, expect: &Expect<'_>, csv: &Path, tmp: &Path) -> Vec<String> {
-    let mut p = Vec::new();
-    if o.code != Some(expect.code) {
-        p.push(format!(
-            "exit code {:?} (signal {:?}), expected {}",
-            o.code, o.signal, expect.code
-        ));
-    }
-    if o.stderr.contains("panicked") {
-        p.push("stderr contains `panicked`".into());
-    }
-    let errors: Vec<&str> = o
-        .stderr
-        .lines()
-        .filter(|l| l.starts_with("mrsim: error:"))
-        .collect();
-    match errors.as_slice() {
-        [line] => {
-            eprintln!("     {line}");
-            for w in expect.words {
-                if !line.contains(w) {
-                    p.push(format!("`{w}` missing from the error line"));
-                }
-            }
-        }
-        _ => p.push(format!("{} `mrsim: error:` lines", errors.len())),
-    }
+    let mut p = exit_problems(o, expect.code, expect.words);
     // A failed or interrupted run keeps its rows as `<out>.partial` (docs/reliability.md).
     let partial = partial_of(csv);
     match expect.csv {
