@@ -494,53 +494,37 @@ impl Recorder for MemoryRecorder {
     }
 }
 
-impl<R: Recorder + ?Sized> Recorder for Box<R> {
-    fn start(&mut self, signals: &[Signal]) -> Result<(), RecordError> {
-        (**self).start(signals)
-    }
-    fn sample(&mut self, time: f64, values: &[f64], strings: &[String]) -> Result<(), RecordError> {
-        (**self).sample(time, values, strings)
-    }
-    fn sample_at(
-        &mut self,
-        tick: u64,
-        time: f64,
-        values: &[f64],
-        strings: &[String],
-    ) -> Result<(), RecordError> {
-        (**self).sample_at(tick, time, values, strings)
-    }
-    fn finish(&mut self) -> Result<(), RecordError> {
-        (**self).finish()
-    }
-    fn flush(&mut self) -> Result<(), RecordError> {
-        (**self).flush()
-    }
+/// A boxed or borrowed recorder records as the recorder it points to (every method forwarded,
+/// so an override of the defaults is kept).
+macro_rules! forward_recorder {
+    ($($ptr:ty),*) => {$(
+        impl<R: Recorder + ?Sized> Recorder for $ptr {
+            fn start(&mut self, signals: &[Signal]) -> Result<(), RecordError> {
+                (**self).start(signals)
+            }
+            fn sample(&mut self, time: f64, values: &[f64], strings: &[String]) -> Result<(), RecordError> {
+                (**self).sample(time, values, strings)
+            }
+            fn sample_at(
+                &mut self,
+                tick: u64,
+                time: f64,
+                values: &[f64],
+                strings: &[String],
+            ) -> Result<(), RecordError> {
+                (**self).sample_at(tick, time, values, strings)
+            }
+            fn finish(&mut self) -> Result<(), RecordError> {
+                (**self).finish()
+            }
+            fn flush(&mut self) -> Result<(), RecordError> {
+                (**self).flush()
+            }
+        }
+    )*};
 }
 
-impl<R: Recorder + ?Sized> Recorder for &mut R {
-    fn start(&mut self, signals: &[Signal]) -> Result<(), RecordError> {
-        (**self).start(signals)
-    }
-    fn sample(&mut self, time: f64, values: &[f64], strings: &[String]) -> Result<(), RecordError> {
-        (**self).sample(time, values, strings)
-    }
-    fn sample_at(
-        &mut self,
-        tick: u64,
-        time: f64,
-        values: &[f64],
-        strings: &[String],
-    ) -> Result<(), RecordError> {
-        (**self).sample_at(tick, time, values, strings)
-    }
-    fn finish(&mut self) -> Result<(), RecordError> {
-        (**self).finish()
-    }
-    fn flush(&mut self) -> Result<(), RecordError> {
-        (**self).flush()
-    }
-}
+forward_recorder!(Box<R>, &mut R);
 
 /// Sends every call to two recorders (a CSV file and memory for the plot); both are always
 /// finished, the first error is returned.
