@@ -95,6 +95,11 @@ struct RunArgs {
     /// Co-simulation algorithm.
     #[arg(long, value_enum, default_value_t = AlgorithmArg::SampleHold)]
     algorithm: AlgorithmArg,
+    /// Step every component by this one step (s, `1/2000` or `0.0005`), as a single-rate
+    /// master does; periodic FMUs tick on their own clocks inside it. Default: each
+    /// component at its own rate (exact multi-rate).
+    #[arg(long, value_name = "SECONDS", value_parser = parse_rational)]
+    communication_step: Option<Rational>,
     /// Do not run ahead of wall-clock time.
     #[arg(long)]
     realtime: bool,
@@ -398,6 +403,9 @@ fn run(args: &RunArgs) -> Result<(), Failure> {
         .algorithm(algorithm)
         .signals(patterns)
         .isolate(args.isolate);
+    if let Some(h) = args.communication_step {
+        b = b.communication_step(h);
+    }
     if let Some(t) = args.call_timeout {
         b = b.call_timeout(t);
     }

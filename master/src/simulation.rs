@@ -169,6 +169,14 @@ pub enum Error {
         /// The value given.
         value: f64,
     },
+    /// A communication step that is zero or negative.
+    #[error("{}: communication step {step} s is not positive", file.display())]
+    BadCommunicationStep {
+        /// The system file.
+        file: PathBuf,
+        /// The step given, s.
+        step: Rational,
+    },
     /// The run has ended (or failed): nothing more is set.
     #[error("{}: the simulation has ended", file.display())]
     Ended {
@@ -210,6 +218,36 @@ pub fn default_interval(system: &System, stop: Rational) -> Option<Rational> {
     span.checked_div(Rational::integer(DEFAULT_POINTS))
 }
 
+/// `system` as a single-rate master runs it: every component steps by `step` (periodic FMUs
+/// accept any step and tick on their own clocks inside it, fmu-kit's rule), except FMI 3.0
+/// components with input clocks, which are activated at their clocks' ticks and keep their
+/// rate. With [`Algorithm::Jacobi`] this is libcosim's and FMPy's exchange, with
+/// [`Algorithm::SampleHold`] one that resolves feedthrough within an instant (OMSimulator's);
+/// docs/compatibility.md compares them.
+pub fn single_rate(
+    mut system: System,
+    components: &[ComponentInfo],
+    step: Rational,
+    file: &Path,
+) -> Result<System, Error> {
+    if step <= Rational::integer(0) {
+        return Err(Error::BadCommunicationStep {
+            file: file.to_path_buf(),
+            step,
+        });
+    }
+    for (i, c) in system.components.iter_mut().enumerate() {
+        // A system built in memory has no component infos: nothing of it is clocked.
+        if components
+            .get(i)
+            .is_none_or(|info| info.clock_intervals.is_empty())
+        {
+            c.rate = Rate::Periodic(step);
+        }
+    }
+    Ok(system)
+}
+
 /// The stop (given, else the file's, else [`DEFAULT_STOP`]), the output interval (given, else
 /// [`default_interval`]) and the schedule of `system`.
 pub fn plan(
@@ -245,6 +283,7 @@ pub struct SimulationBuilder {
     stop: Option<Rational>,
     output_interval: Option<Rational>,
     algorithm: Algorithm,
+    communication_step: Option<Rational>,
     signals: Vec<String>,
     record_none: bool,
     params: Vec<String>,
@@ -283,6 +322,7 @@ impl SimulationBuilder {
             stop: None,
             output_interval: None,
             algorithm: Algorithm::default(),
+            communication_step: None,
             signals: Vec::new(),
             record_none: false,
             params: Vec::new(),
@@ -309,6 +349,14 @@ impl SimulationBuilder {
     /// The co-simulation algorithm. Default: sample-and-hold.
     pub fn algorithm(mut self, algorithm: Algorithm) -> Self {
         self.algorithm = algorithm;
+        self
+    }
+
+    /// Steps every component on one grid of `step`, as a single-rate master (libcosim at its
+    /// base step, FMPy's `simulate_ssp`, OMSimulator) does, to reproduce such a master's
+    /// results: see [`single_rate`]. Default: each component at its own rate.
+    pub fn communication_step(mut self, step: Rational) -> Self {
+        self.communication_step = Some(step);
         self
     }
 
@@ -424,6 +472,10 @@ impl SimulationBuilder {
             }
             Source::Loaded(loaded) => loaded,
         };
+        let mut loaded = loaded;
+        if let Some(step) = self.communication_step {
+            loaded.system = single_rate(loaded.system, &loaded.components, step, &file)?;
+        }
         let schedule = plan(
             &loaded.system,
             self.stop,
@@ -477,6 +529,10 @@ impl SimulationBuilder {
                 file: loaded.file,
             },
         };
+        let mut validated = validated;
+        if let Some(step) = self.communication_step {
+            validated.system = single_rate(validated.system, &validated.components, step, &file)?;
+        }
         let schedule = plan(
             &validated.system,
             self.stop,
@@ -1030,6 +1086,38 @@ mod tests {
         let a = rec.column("a.y").unwrap();
         assert!((a[20] - (1.0 - (-2.0f64 * 1.7).exp())).abs() < 1e-12);
         assert_eq!(*log.borrow(), ["terminate", "terminate"]);
+    }
+
+    #[test]
+    fn a_communication_step_steps_every_component_on_one_grid() {
+        let log = Log::default();
+        let (system, units) = two_lags(&log);
+        let mut sim = Simulation::from_system(system, units)
+            .algorithm(Algorithm::Jacobi)
+            .communication_step(r(1, 20))
+            .build()
+            .unwrap();
+        assert_eq!(sim.schedule().period_ticks, vec![Some(1), Some(1)]);
+        sim.set("a.u", 1.0).unwrap();
+        sim.step_until(r(19, 20)).unwrap();
+        // Jacobi on the 1/20 s grid: b.u is a.y of this instant (at b's own 1/4 s rate it
+        // would still hold a.y(0.75)); a.y is the exact lag whatever the step.
+        let a = 1.0 - (-2.0f64 * 0.95).exp();
+        assert!((sim.get_real("a.y").unwrap() - a).abs() < 1e-12);
+        assert!((sim.get_real("b.u").unwrap() - a).abs() < 1e-12);
+        let stats = sim.run().unwrap();
+        assert_eq!(stats.steps, 2 * 40);
+
+        let (system, units) = two_lags(&log);
+        let e = Simulation::from_system(system, units)
+            .communication_step(Rational::integer(0))
+            .build()
+            .unwrap_err();
+        assert_eq!(
+            e.to_string(),
+            "system `lags`: communication step 0 s is not positive"
+        );
+        assert_eq!(e.exit_code(), 2);
     }
 
     #[test]

@@ -329,3 +329,40 @@ fn the_annotation_must_name_a_real_parameter() {
         text(&o.stdout)
     );
 }
+
+#[test]
+fn a_communication_step_runs_every_component_on_one_grid() {
+    let (d, ssd) = camera_system("", "");
+    let file = ssd.to_str().expect("utf-8");
+    let out = d.path().join("one-step.csv");
+    let o = run_mrsim(
+        d.path(),
+        &[
+            "run",
+            file,
+            "--communication-step",
+            "1/2000",
+            "--out",
+            out.to_str().expect("utf-8"),
+        ],
+    );
+    assert!(o.status.success(), "{}", text(&o.stderr));
+    // The output interval follows the step (the shortest period): 0.2 s in 400 steps.
+    let csv = std::fs::read_to_string(&out).expect("csv");
+    assert_eq!(
+        csv.lines().count(),
+        1 + 401,
+        "{}",
+        &csv[..200.min(csv.len())]
+    );
+    for step in ["0", "-1/2000"] {
+        let arg = format!("--communication-step={step}");
+        let o = run_mrsim(d.path(), &["run", file, &arg]);
+        let err = text(&o.stderr);
+        assert_eq!(o.status.code(), Some(2), "{step}: {err}");
+        assert!(
+            err.contains(&format!("communication step {} s is not positive", step)),
+            "{err}"
+        );
+    }
+}

@@ -13,8 +13,10 @@ Bounds (derived in docs/compatibility.md, section "How results compare"):
   (each tick samples at the first communication point at or after it, at most one base step
   late). A master that exchanges as libcosim does delays every feedthrough link by one step,
   so the camera -> controller -> planner chain, resolved within one instant by mrsim, loses
-  up to a frame per link: libcosim's camera-frame tracking error is bounded by mrsim's
-  `--algorithm jacobi` run, and mrsim's exact run is printed beside it.
+  up to a frame per link: 17.6 mm RMS tracking error against mrsim's exact 3.0 mm. The matching
+  algorithm is `mrsim --algorithm jacobi --communication-step 1/2000`; against it: the same
+  trajectory to 1e-9 m until the loop's amplification of round-off takes over (libcosim), and
+  the RMS tracking error after 0.5 s within 1 mm (issue 14).
 """
 import shutil
 import subprocess
@@ -35,6 +37,15 @@ R_CW = np.array([1.0, -1.0, -1.0])
 CAMERA_OFFSET = np.array([0.0, 0.0, -0.05])
 
 
+MRSIM_RUNS = {
+    "mrsim sample-hold": ["--algorithm", "sample-hold"],
+    "mrsim jacobi": ["--algorithm", "jacobi"],
+    "mrsim jacobi 0.5 ms": ["--algorithm", "jacobi", "--communication-step", "1/2000"],
+}
+# A single-rate Jacobi master at the systems' 0.5 ms base step (libcosim, simulate_ssp).
+MATCHING = "mrsim jacobi 0.5 ms"
+
+
 def libcosim(ssp, stop, signals, tmp_path, tag):
     return run_libcosim(ssp, stop, signals, tmp_path / f"{tag}-libcosim.json")
 
@@ -45,15 +56,47 @@ def error_lines(log):
 
 def tracking_error(t, columns, after=0.5):
     """|e| = |p* - R_CW (p_ball - p_C)|, p_C = P + offset, at the samples after `after` s."""
+    t, e = tracking_vectors(t, columns, after)
+    return t, np.linalg.norm(e, axis=1)
+
+
+def tracking_vectors(t, columns, after=0.5):
+    """e = p* - R_CW (p_ball - p_C) (physics.md §6.3) at the samples after `after` s."""
     P = np.stack([columns["delta.P" + j] for j in J], axis=1)
     ball = np.stack([columns["ball.p" + j] for j in J], axis=1)
     e = P_STAR - R_CW * (ball - (P + CAMERA_OFFSET))
     keep = t > after
-    return t[keep], np.linalg.norm(e[keep], axis=1)
+    return t[keep], e[keep]
 
 
 def rms(x):
     return float(np.sqrt(np.mean(np.square(x))))
+
+
+def matched(a, b, step=0.0005):
+    """The error vectors of runs a and b at their common samples, matched on the grid of
+    `step` (libcosim's times are integer nanoseconds, mrsim's exact)."""
+    (ta, ea), (tb, eb) = a, b
+    ka, kb = np.rint(ta / step).astype(np.int64), np.rint(tb / step).astype(np.int64)
+    common, ia, ib = np.intersect1d(ka, kb, return_indices=True)
+    assert len(common) >= 0.99 * min(len(ka), len(kb)), (len(common), len(ka), len(kb))
+    return common * step, ea[ia], eb[ib]
+
+
+def compare_tracking(other_name, other, mrsim_runs):
+    """The camera-frame tracking error of `other` and of each mrsim run: its RMS, and the RMS
+    of the difference of the error vectors; printed, returned as dicts in metres."""
+    rms_of = {other_name: rms(np.linalg.norm(other[1], axis=1))}
+    diff_of = {}
+    for name, vectors in mrsim_runs.items():
+        rms_of[name] = rms(np.linalg.norm(vectors[1], axis=1))
+        _, ea, eb = matched(other, vectors)
+        diff_of[name] = rms(np.linalg.norm(ea - eb, axis=1))
+    print(f"camera-frame tracking error after 0.5 s, RMS [mm]: "
+          + ", ".join(f"{k} {v * 1e3:.3f}" for k, v in rms_of.items()))
+    print(f"RMS of |e_{other_name} - e_mrsim| after 0.5 s [mm]: "
+          + ", ".join(f"{k} {v * 1e3:.2e}" for k, v in diff_of.items()))
+    return rms_of, diff_of
 
 
 # ---- every FMU, 1 s with defaults ----
@@ -113,24 +156,34 @@ def test_libcosim_runs_the_shipped_multirate_systems_and_tracks(fmu_dir, mrsim, 
     assert "Effective step size" not in log  # no hints: every FMU at the 0.5 ms base step
     t_lc = np.array(lc["signals"][TRACK[0]]["t"])
     assert all(np.array_equal(np.array(lc["signals"][s]["t"]), t_lc) for s in TRACK)
-    _, e_lc = tracking_error(t_lc, {s: np.array(lc["signals"][s]["v"]) for s in TRACK})
-    rms_of = {"libcosim": rms(e_lc)}
-    for algorithm in ("sample-hold", "jacobi"):
-        mr, _ = run_mrsim(mrsim, ssp, tmp_path / f"{system}-{algorithm}.csv", "--stop", repr(stop),
-                          "--algorithm", algorithm, "--output-interval", "1/2000",
-                          "--signals", ",".join(TRACK))
-        rms_of[f"mrsim {algorithm}"] = rms(tracking_error(mr["time"], mr)[1])
-    print(f"{system}: camera-frame tracking error after 0.5 s, RMS [mm]: "
-          + ", ".join(f"{k} {v * 1e3:.2f}" for k, v in rms_of.items()))
+    lc_cols = {s: np.array(lc["signals"][s]["v"]) for s in TRACK}
+    lc_e = tracking_vectors(t_lc, lc_cols)
+    runs, runs_early = {}, {}
+    for name, args in MRSIM_RUNS.items():
+        mr, _ = run_mrsim(mrsim, ssp, tmp_path / f"{system}-{name.replace(' ', '_')}.csv", "--stop", repr(stop),
+                          *args, "--output-interval", "1/2000", "--signals", ",".join(TRACK))
+        runs[name] = tracking_vectors(mr["time"], mr)
+        runs_early[name] = tracking_vectors(mr["time"], mr, after=0.0)
+    print(system)
+    rms_of, diff_of = compare_tracking("libcosim", lc_e, runs)
     # mrsim's exact run: the few-mm lag of physics.md §6.6 (3.0 mm).
     assert rms_of["mrsim sample-hold"] < 3.5e-3
-    # libcosim exchanges as mrsim's jacobi does: every feedthrough link is one of its steps
-    # late. mrsim's jacobi steps the visual FMUs by their period, so each link of the chain
-    # camera -> visual_controller -> planner costs a frame; libcosim steps every FMU by
-    # 0.5 ms and each tick samples at most 0.5 ms late, so at most the vc -> planner link
-    # costs a frame. Bound: libcosim lags no more than mrsim's jacobi (0.5 mm margin) and
-    # keeps the ball (RMS below 25 mm). Measured: 17.6 mm, jacobi 27.7 mm, exact run 3.0 mm.
-    assert rms_of["libcosim"] <= rms_of["mrsim jacobi"] + 0.5e-3
+    # The matching algorithm: libcosim's exchange is Jacobi with every FMU at its 0.5 ms base
+    # step, which is `mrsim --algorithm jacobi --communication-step 1/2000`; the periodic FMUs
+    # tick on the same exact clocks in both. The trajectories then differ only by libcosim's
+    # integer-nanosecond step sizes (an ulp per step), and the loop under this exchange
+    # amplifies that about 40-fold per 0.1 s: bound 1e-9 m up to 0.4 s (measured 1.5e-11 m),
+    # after which pointwise equality means nothing (0.65 mm RMS by 0.5-3 s) while the
+    # statistic is stable. Bound on the statistic: the RMS tracking error after 0.5 s within
+    # 1 mm of mrsim's (issue 14; measured 0.02 mm).
+    t0, ea, eb = matched(tracking_vectors(t_lc, lc_cols, after=0.0), runs_early[MATCHING])
+    early = np.linalg.norm(ea - eb, axis=1)[t0 <= 0.4]
+    print(f"libcosim minus {MATCHING}, max |e diff| up to 0.4 s: {early.max():.2e} m")
+    assert early.max() < 1e-9
+    assert abs(rms_of["libcosim"] - rms_of[MATCHING]) < 1e-3
+    # The exchange, not the FMUs, is what costs: each feedthrough link of camera ->
+    # visual_controller -> planner is one step late, and at an off-grid tick that is a frame
+    # (docs/compatibility.md). Measured: libcosim 17.55 mm, exact run 3.02 mm.
     assert rms_of["libcosim"] < 25e-3
 
 
@@ -289,21 +342,25 @@ def test_fmpy_simulate_ssp_runs_the_shipped_multirate_systems_and_tracks(fmu_dir
     keep = t <= 1.0 + 1e-9
     res, t = res[keep], t[keep]
     assert len(res) == 2000 and abs(t[-1] - 1.0) < 1e-9
-    _, e = tracking_error(t, {s: res[s] for s in TRACK})
-    rms_of = {"simulate_ssp": rms(e)}
-    for algorithm in ("sample-hold", "jacobi"):
-        mr, _ = run_mrsim(mrsim, ssp, tmp_path / f"{system}-{algorithm}.csv", "--stop", "1",
-                          "--algorithm", algorithm, "--output-interval", "1/2000",
-                          "--signals", ",".join(TRACK + attitude))
-        rms_of[f"mrsim {algorithm}"] = rms(tracking_error(mr["time"], mr)[1])
+    ssp_e = tracking_vectors(t, {s: res[s] for s in TRACK})
+    runs = {}
+    for name, args in MRSIM_RUNS.items():
+        mr, _ = run_mrsim(mrsim, ssp, tmp_path / f"{system}-{name.replace(' ', '_')}.csv", "--stop", "1",
+                          *args, "--output-interval", "1/2000", "--signals", ",".join(TRACK + attitude))
+        runs[name] = tracking_vectors(mr["time"], mr)
         for s in attitude:
             d = np.abs(res[s] - mr[s][1:])[t > 0.5]
-            print(f"paddle {s} after 0.5 s: simulate_ssp vs mrsim {algorithm} max |diff| {d.max():.2e}")
-            assert d.max() < 2.5e-4, (s, algorithm)
-    print(f"{system}: camera-frame tracking error 0.5-1 s, RMS [mm]: "
-          + ", ".join(f"{k} {v * 1e3:.2f}" for k, v in rms_of.items()))
+            print(f"paddle {s} after 0.5 s: simulate_ssp vs {name} max |diff| {d.max():.2e}")
+            assert d.max() < (1e-6 if name == MATCHING else 2.5e-4), (s, name)
+    print(system)
+    rms_of, diff_of = compare_tracking("simulate_ssp", ssp_e, runs)
     assert rms_of["mrsim sample-hold"] < 3.5e-3
-    assert rms_of["simulate_ssp"] <= rms_of["mrsim jacobi"] + 0.5e-3
+    # The matching algorithm (as libcosim's, above). What remains is simulate_ssp's start,
+    # whose held first ticks (inputs 0) the loop, amplifying differences as above, has not
+    # forgotten: the trajectories differ pointwise (0.9 mm RMS), the statistic does not.
+    # Bound: the RMS tracking error after 0.5 s within 1 mm of mrsim's (issue 14; measured
+    # 0.17 mm); paddle's attitude loop, which is stable, within 1e-6 rad of it (above).
+    assert abs(rms_of["simulate_ssp"] - rms_of[MATCHING]) < 1e-3
     assert rms_of["simulate_ssp"] < 25e-3
 
 
