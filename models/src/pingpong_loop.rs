@@ -181,9 +181,35 @@ pub struct VisualRecord {
     pub planner_saturated: bool,
 }
 
+/// The state at a joint tick (k ≡ 0 mod 3), after steps 1–5 of the module doc: what a
+/// co-simulation of the same units records at t (tests/tests/pingpong.rs).
+#[derive(Debug, Clone, PartialEq)]
+pub struct PingPongSample {
+    /// Time t = k/6000 (s).
+    pub t: f64,
+    /// Joint angles θ (rad); the home pose in the kinematic model.
+    pub theta: Vector3<f64>,
+    /// Platform P (m): FK(θ) (dynamic) or the planner reference (kinematic).
+    pub platform: Vector3<f64>,
+    /// Ball position (m).
+    pub ball_p: Vector3<f64>,
+    /// Ball velocity (m/s).
+    pub ball_v: Vector3<f64>,
+    /// Paddle attitude R (the ideal one in the kinematic model).
+    pub paddle_attitude: nalgebra::Matrix3<f64>,
+    /// Paddle body angular velocity ω (rad/s).
+    pub paddle_omega: Vector3<f64>,
+    /// Joint torque τ held from t (N·m), dynamic model.
+    pub tau: Vector3<f64>,
+    /// Paddle torque held from the last attitude tick (N·m), dynamic model.
+    pub paddle_torque: Vector3<f64>,
+}
+
 /// Result of a run.
 #[derive(Debug, Clone, PartialEq)]
 pub struct PingPongResult {
+    /// Every joint tick, from 0 to the stop tick.
+    pub samples: Vec<PingPongSample>,
     /// Every visual tick.
     pub visual: Vec<VisualRecord>,
     /// Every paddle-plane crossing (impacts and misses).
@@ -284,6 +310,7 @@ pub fn run_pingpong(config: &PingPongConfig) -> Result<PingPongResult, PingPongE
     .map_err(ball_err(0.0))?;
 
     let mut visual = Vec::new();
+    let mut samples = Vec::new();
     let mut crossings = Vec::new();
     let mut landing = None;
     let mut attitude_error_at_hit = None;
@@ -357,6 +384,19 @@ pub fn run_pingpong(config: &PingPongConfig) -> Result<PingPongResult, PingPongE
             )
             .map_err(ball_err(t))?;
         }
+        if k.is_multiple_of(JOINT_TICKS) {
+            samples.push(PingPongSample {
+                t,
+                theta: x.theta,
+                platform,
+                ball_p: ball.position(),
+                ball_v: ball.velocity(),
+                paddle_attitude: attitude,
+                paddle_omega: angular_velocity,
+                tau,
+                paddle_torque,
+            });
+        }
         if k == config.stop_tick {
             let score = score_hit(
                 &crossings
@@ -369,6 +409,7 @@ pub fn run_pingpong(config: &PingPongConfig) -> Result<PingPongResult, PingPongE
                 0.05,
             );
             return Ok(PingPongResult {
+                samples,
                 visual,
                 crossings,
                 landing,

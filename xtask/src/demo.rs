@@ -1,4 +1,4 @@
-//! `cargo xtask demo`: build everything (release), package, run the three shipped systems with
+//! `cargo xtask demo`: build everything (release), package, run the shipped systems with
 //! the release `mrsim` into target/demo/<system>.csv, .png and .html (the report), and print
 //! what they show.
 //!
@@ -6,6 +6,7 @@
 //! exactly the recorded results.
 
 mod csv;
+mod pingpong;
 
 use std::fs;
 use std::path::{Path, PathBuf};
@@ -75,6 +76,23 @@ const CONSTRAINED: Run = Run {
     plot_signals: Some("delta.P[*],tool_regulator.error,tool_regulator.Phi,tool_regulator.tau[*]"),
 };
 
+const PINGPONG: Run = Run {
+    system: "pingpong",
+    stop_s: 1.0,
+    stop: "1",
+    // The joint grid: the master's events are then the joint and visual ticks, the instants
+    // the ball latches the paddle at (physics.md §9.3), as in tests/tests/pingpong.rs.
+    output_interval: "1/2000",
+    signals: "delta.P[*],ball.p[*],ball.v[*],ball.n_impacts,ball.t_impact,ball.r_t,\
+              ball.v_contact,joint_controller.tau[*],paddle_controller.e_track_R,\
+              hit_controller.phase,hit_controller.no_hit,hit_controller.t_hit,delta.theta[*],\
+              joint_controller.theta_d[*]",
+    plot_signals: Some(
+        "delta.P[*],ball.p[*],ball.n_impacts,joint_controller.tau[*],paddle_controller.e_track_R,\
+         hit_controller.phase",
+    ),
+};
+
 /// The safety sphere of constrained.ssd (physics.md §10): centre c_S (m) and radius ρ_S (m).
 const SURFACE: ([f64; 3], f64) = ([0.0, 0.0, -0.35], 0.40);
 /// Its target x_d = x_b (m), tool_regulator's default.
@@ -120,7 +138,8 @@ pub fn run(ctx: &Ctx) -> Result<()> {
     let observers = simulate(ctx, &mrsim, &out_dir, &OBSERVERS)?;
     let paddle = simulate(ctx, &mrsim, &out_dir, &PADDLE)?;
     let constrained = simulate(ctx, &mrsim, &out_dir, &CONSTRAINED)?;
-    let mrsim_wall: Duration = [&robotenis, &observers, &paddle, &constrained]
+    let pingpong = simulate(ctx, &mrsim, &out_dir, &PINGPONG)?;
+    let mrsim_wall: Duration = [&robotenis, &observers, &paddle, &constrained, &pingpong]
         .iter()
         .map(|o| o.wall)
         .sum();
@@ -130,14 +149,15 @@ pub fn run(ctx: &Ctx) -> Result<()> {
     report.push_str(&observers_summary(&observers)?);
     report.push_str(&paddle_summary(&paddle)?);
     report.push_str(&constrained_summary(&constrained)?);
+    report.push_str(&pingpong::summary(&pingpong)?);
     println!("\n{report}");
     println!(
-        "the four mrsim runs took {} wall; the whole demo, with the build, {}",
+        "the five mrsim runs took {} wall; the whole demo, with the build, {}",
         secs(mrsim_wall),
         secs(started.elapsed())
     );
     println!(
-        "results and plots: {}/{{robotenis,observers,paddle,constrained}}.{{csv,png,html}}",
+        "results and plots: {}/{{robotenis,observers,paddle,constrained,pingpong}}.{{csv,png,html}}",
         ctx.show(&out_dir)
     );
     Ok(())

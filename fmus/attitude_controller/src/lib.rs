@@ -1,10 +1,10 @@
 //! attitude_controller: geometric attitude control (PD regulation or PD + feed-forward
 //! tracking) with a Luenberger or Riemannian angular-velocity observer.
 //!
-//! - Inputs: `R_m[i,j]` (measured attitude, row-major), `omega_m[1..3]` (measured ω, rad/s).
+//! - Inputs: `R_m[i,j]` (measured attitude, row-major), `omega_m[1..3]` (rad/s), `R_target[i,j]`.
 //! - Outputs at t: `tau[1..3]` (N.m, held over the step; depends on every input),
 //!   `e_R = |log(R_mᵀR̂)|` (depends on R_m), `e_track_R = |e_R|` of the control law (depends
-//!   on R_m) and `e_track_omega = |e_ω|` (depends on every input); observer state
+//!   on R_m, R_target) and `e_track_omega = |e_ω|` (depends on every input); observer state
 //!   `R_hat[i,j]`, `omega_hat[1..3]` (no direct feedthrough).
 //! - Periodic: `period` (s, default 1 ms), its own tick clock; any communication step (fmu-kit).
 //! - `gains`: 0 = k_P, k_D as given (K = k 1); 1 = Riccati-optimal from q_R, q_omega, r, gamma
@@ -15,7 +15,8 @@
 //! - mode 0: τ = 0; errors of regulation to R_d;
 //! - mode 1: τ = −k_P vee(log(R_dᵀR_m)) − k_D ω − τ_s(R_m), R_d = exp(r_d^) (physics.md §4.5);
 //! - mode 2: τ = τ_PD + τ_FF − τ_s(R_m) tracking R_ref (physics.md §4.6), feed-forward variant
-//!   `feedforward`; ω_ref(t) = (A1 sin wt, A2 cos wt, A3), R_ref(t0) = 1.
+//!   `feedforward`; ω_ref(t) = (A1 sin wt, A2 cos wt, A3), R_ref(t0) = 1;
+//! - mode 3: mode 1 with R_d = the input R_target at t (hit_controller's R_d, physics.md §9.1).
 //!
 //! Update over [t, t+h] (R_m and τ held): the observer (physics.md §4.7, models::observer) in
 //! `observer_substeps` RKMK4 steps, its force using τ; observer 0 latches (R̂, ω̂) = (R_m, ω_m)
@@ -33,7 +34,7 @@ const IDENTITY: &[f64] = &[1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0];
 
 fmu_kit::table! { TABLE {
     PERIOD = real("period", 0).parameter().start(1e-3).unit("s").desc("Controller period (> 0); it samples on this clock whatever the communication step");
-    MODE = integer("mode", 1).parameter().start_int(2).desc("0 = observer only (tau = 0), 1 = PD regulation to R_d, 2 = PD+FF tracking");
+    MODE = integer("mode", 1).parameter().start_int(2).desc("0 = observer only (tau = 0), 1 = PD regulation to R_d, 2 = PD+FF tracking, 3 = PD regulation to the input R_target");
     OBSERVER = integer("observer", 2).parameter().start_int(0).desc("0 = none (use omega_m), 1 = Luenberger, 2 = Riemannian");
     CURVATURE_SIGN = integer("curvature_sign", 3).parameter().start_int(-1).desc("Sign of the curvature term of the Riemannian observer: -1 (correct), +1");
     FEEDFORWARD = integer("feedforward", 4).parameter().start_int(0).desc("0 = [S1] form, 1 = Lee, 2 = E67 I-scaled, 3 = E67 literal, 4 = none");
@@ -54,14 +55,15 @@ fmu_kit::table! { TABLE {
     GAMMA = real("gamma", 29).parameter().start(0.0).unit("1/s").desc("Riccati discount (>= 0)");
     R_M = real("R_m", 30).matrix(3, 3).input().starts(IDENTITY).zero_is_unset().unit("1").desc("Measured attitude R_m");
     OMEGA_M = real("omega_m", 39).vector(3).input().start(0.0).unit("rad/s").desc("Measured angular velocity");
-    TAU = real("tau", 50).vector(3).sampled().depends_on(&[R_M, OMEGA_M]).unit("N.m").desc("Control torque, held over the step");
+    TAU = real("tau", 50).vector(3).sampled().depends_on(&[R_M, OMEGA_M, R_TARGET]).unit("N.m").desc("Control torque, held over the step");
     R_HAT = real("R_hat", 53).matrix(3, 3).sampled().no_feedthrough().unit("1").desc("Observer attitude estimate R_hat");
     OMEGA_HAT = real("omega_hat", 62).vector(3).sampled().no_feedthrough().unit("rad/s").desc("Observer angular-velocity estimate");
     E_R = real("e_R", 65).sampled().depends_on(&[R_M]).unit("rad").desc("Observer attitude error |log(R_m^T R_hat)|");
-    E_TRACK_R = real("e_track_R", 66).sampled().depends_on(&[R_M]).unit("rad").desc("Norm of the control attitude error e_R");
-    E_TRACK_OMEGA = real("e_track_omega", 67).sampled().depends_on(&[R_M, OMEGA_M]).unit("rad/s").desc("Norm of the control velocity error e_omega");
+    E_TRACK_R = real("e_track_R", 66).sampled().depends_on(&[R_M, R_TARGET]).unit("rad").desc("Norm of the control attitude error e_R");
+    E_TRACK_OMEGA = real("e_track_omega", 67).sampled().depends_on(&[R_M, OMEGA_M, R_TARGET]).unit("rad/s").desc("Norm of the control velocity error e_omega");
     K_P_GAIN = real("K_P_gain", 68).sampled().no_feedthrough().desc("k_P in use (N.m/rad; 1/s2 per unit inertia when gains = 1, 2)");
     K_D_GAIN = real("K_D_gain", 69).sampled().no_feedthrough().desc("k_D in use (N.m.s/rad; 1/s per unit inertia when gains = 1, 2)");
+    R_TARGET = real("R_target", 70).matrix(3, 3).input().starts(IDENTITY).zero_is_unset().unit("1").desc("Regulation target of mode 3");
 }}
 
 /// The controller, its observer and its reference.
@@ -85,6 +87,16 @@ impl AttitudeController {
         self.observer.map_or(self.latched, |o| *o.estimate())
     }
 
+    /// R_d: exp(r_d^) (mode 1) or the input R_target (mode 3, physics.md §9.1).
+    fn target(&self, p: &Values) -> Result<Matrix3<f64>, String> {
+        let r = p.matrix3(R_TARGET);
+        if self.mode != 3 {
+            return Ok(self.r_d);
+        }
+        check_rotation("input R_target", &r).map_err(|e| format!("{e} at t = {}", self.t))?;
+        Ok(r)
+    }
+
     /// (R_m, ω_m, control output) at `self.t` from the current inputs.
     fn control(
         &self,
@@ -93,18 +105,15 @@ impl AttitudeController {
         let r_m = p.matrix3(R_M);
         check_rotation("input R_m", &r_m).map_err(|e| format!("{e} at t = {}", self.t))?;
         let omega_m = p.vector(OMEGA_M);
-        let omega = if self.observer.is_some() {
-            self.estimate().angular_velocity
-        } else {
-            omega_m
-        };
+        #[rustfmt::skip]
+        let omega = self.observer.map_or(omega_m, |o| o.estimate().angular_velocity);
         let c = &self.controller;
         let out = match self.mode {
             0 => ControlOutput {
                 torque: Vector3::zeros(),
                 ..c.regulate(&r_m, &omega, &self.r_d)
             },
-            1 => c.regulate(&r_m, &omega, &self.r_d),
+            1 | 3 => c.regulate(&r_m, &omega, &self.target(p)?),
             _ => c.track(&r_m, &omega, &self.reference.at(self.r_ref, self.t)),
         };
         Ok((r_m, omega_m, out))
@@ -132,8 +141,8 @@ impl Model for AttitudeController {
             return Err(format!("period must be > 0, but was {period} s").into());
         }
         let mode = p.integer(MODE);
-        if !(0..=2).contains(&mode) {
-            return Err(format!("mode must be 0, 1 or 2, but was {mode}").into());
+        if !(0..=3).contains(&mode) {
+            return Err(format!("mode must be 0, 1, 2 or 3, but was {mode}").into());
         }
         let model =
             RigidBody::principal(p.reals(INERTIA), p.real(K_S)).map_err(|e| e.to_string())?;
@@ -187,12 +196,8 @@ impl Model for AttitudeController {
             Some(o) => o
                 .advance(&r_m, &out.torque, t, h, self.substeps)
                 .map_err(|e| e.to_string())?,
-            None => {
-                self.latched = BodyState {
-                    attitude: r_m,
-                    angular_velocity: omega_m,
-                }
-            }
+            #[rustfmt::skip]
+            None => self.latched = BodyState { attitude: r_m, angular_velocity: omega_m },
         }
         self.r_ref = self.reference.advance(self.r_ref, t, h);
         self.t = t + h;
@@ -230,10 +235,8 @@ impl Model for AttitudeController {
         (t, r_ref, attitude, angular_velocity): Self::State,
     ) -> Result<(), ModelError> {
         (self.t, self.r_ref) = (t, r_ref);
-        let est = BodyState {
-            attitude,
-            angular_velocity,
-        };
+        #[rustfmt::skip]
+        let est = BodyState { attitude, angular_velocity };
         self.latched = est;
         if let Some(o) = self.observer.as_mut() {
             *o = Observer::new(*o.dynamics(), est).map_err(|e| e.to_string())?;

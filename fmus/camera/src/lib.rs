@@ -5,7 +5,8 @@
 //!   `u`, `v`, `d` (px), `valid`, its capture time `t_capture` (s) and index `frame` (−1 and
 //!   zeros before the first release, at t_0 … t_{r−1}).
 //! - Periodic: `period` T (s, default 1/120; its own tick clock, any communication step (fmu-kit); e.g. 0.008 for
-//!   a master on a 0.5 ms grid). `latency` r ≥ 1 frames, `^W R_C` = diag(1, −1, −1) (looking down).
+//!   a master on a 0.5 ms grid). `latency` r ≥ 1 frames. `R_WC` = ^W R_C, the mounting (row-major):
+//!   diag(1, −1, −1) looking down (§6.2, the default), [[0,0,1],[−1,0,0],[0,−1,0]] along +x_W (§9.1).
 //!
 //! Update (the step from t_k): frame k is captured from the inputs at t_k,
 //! `^C p_b = ^C R_W (p_ball − (P + offset))`, `u = c_x + f X/Z`, `v = c_y + f Y/Z`,
@@ -14,7 +15,8 @@
 //! `Camera::capture` releases at t_{k+1} in `models::closed_loop`. The capture time of frame k
 //! is the communication point t_k the master passes to fmi2DoStep, so it is the master's clock
 //! for any period.
-//! Errors: f, width, height or ball_radius ≤ 0, a negative sigma, latency < 1, period ≤ 0.
+//! Errors: f, width, height or ball_radius ≤ 0, a negative sigma, latency < 1, period ≤ 0, an
+//! R_WC that is not a rotation.
 //! FMU state (bounded, no history): the noise generator's exact state
 //! (`models::camera::NoiseRng::state`, physics.md §6.2), the frame counter, the at most r − 1
 //! frames waiting in the latency buffer and the released frame: 75 + 41 (r − 1) bytes of model
@@ -44,6 +46,8 @@ fmu_kit::table! { TABLE {
     VALID = boolean("valid", 23).output().no_feedthrough().desc("Ball in front of the lens and inside the image");
     T_CAPTURE = real("t_capture", 24).sampled().no_feedthrough().unit("s").desc("Capture time of the released frame");
     FRAME = integer("frame", 25).output().no_feedthrough().desc("Index of the released frame (-1 before the first)");
+    R_WC = real("R_WC", 27).matrix(3, 3).parameter().starts(&[1.0, 0.0, 0.0, 0.0, -1.0, 0.0, 0.0, 0.0, -1.0]).unit("1")
+        .desc("Mounting ^W R_C (a rotation): diag(1, -1, -1) looks down (physics.md §6.2), [[0,0,1],[-1,0,0],[0,-1,0]] along +x_W (§9.1)");
 }}
 
 /// The camera: measurement model, latency buffer, the released frame.
@@ -94,6 +98,7 @@ impl Model for CameraFmu {
                 sigma_d: v.real(SIGMA_D),
                 seed: v.integer(SEED) as u64,
             },
+            r_wc: v.matrix3(R_WC),
             ..camera::params(v, 0)
         };
         let camera = Camera::new(params).map_err(camera::error)?;

@@ -12,6 +12,7 @@ pub(crate) const NAMES: &[(&str, &str)] = &[
     ("cx", "c_x"),
     ("cy", "c_y"),
     ("p_ec", "offset"),
+    ("r_wc", "R_WC"),
 ];
 
 /// f, c_x, c_y, width, height, ball_radius, offset[1..3] at `base..base + 9`, with the

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="attitude_controller" guid="{ba4238e5-0116-dc57-58ed-08ad902c2ae2}" description="Geometric PD / PD+FF attitude controller with Luenberger or Riemannian observer (physics.md 4.5-4.7)." generationTool="delta-cosim fmu-kit" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="attitude_controller" guid="{e3f57d36-3a1b-e1f4-7e96-356ac90e276f}" description="Geometric PD / PD+FF attitude controller with Luenberger or Riemannian observer (physics.md 4.5-4.7)." generationTool="delta-cosim fmu-kit" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="attitude_controller" canHandleVariableCommunicationStepSize="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" canNotUseMemoryManagementFunctions="true"/>
   <UnitDefinitions>
     <Unit name="s"><BaseUnit s="1"/></Unit>
@@ -27,7 +27,7 @@
     <ScalarVariable name="period" valueReference="0" description="Controller period (&gt; 0); it samples on this clock whatever the communication step" causality="parameter" variability="fixed" initial="exact"> <!-- index 1 -->
       <Real start="0.001" unit="s"/>
     </ScalarVariable>
-    <ScalarVariable name="mode" valueReference="1" description="0 = observer only (tau = 0), 1 = PD regulation to R_d, 2 = PD+FF tracking" causality="parameter" variability="fixed" initial="exact"> <!-- index 2 -->
+    <ScalarVariable name="mode" valueReference="1" description="0 = observer only (tau = 0), 1 = PD regulation to R_d, 2 = PD+FF tracking, 3 = PD regulation to the input R_target" causality="parameter" variability="fixed" initial="exact"> <!-- index 2 -->
       <Integer start="2"/>
     </ScalarVariable>
     <ScalarVariable name="observer" valueReference="2" description="0 = none (use omega_m), 1 = Luenberger, 2 = Riemannian" causality="parameter" variability="fixed" initial="exact"> <!-- index 3 -->
@@ -210,12 +210,39 @@
     <ScalarVariable name="K_D_gain" valueReference="69" description="k_D in use (N.m.s/rad; 1/s per unit inertia when gains = 1, 2)" causality="output" variability="discrete" initial="calculated"> <!-- index 62 -->
       <Real/>
     </ScalarVariable>
+    <ScalarVariable name="R_target[1,1]" valueReference="70" description="Regulation target of mode 3" causality="input" variability="continuous"> <!-- index 63 -->
+      <Real start="1.0" unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="R_target[1,2]" valueReference="71" description="Regulation target of mode 3" causality="input" variability="continuous"> <!-- index 64 -->
+      <Real start="0.0" unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="R_target[1,3]" valueReference="72" description="Regulation target of mode 3" causality="input" variability="continuous"> <!-- index 65 -->
+      <Real start="0.0" unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="R_target[2,1]" valueReference="73" description="Regulation target of mode 3" causality="input" variability="continuous"> <!-- index 66 -->
+      <Real start="0.0" unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="R_target[2,2]" valueReference="74" description="Regulation target of mode 3" causality="input" variability="continuous"> <!-- index 67 -->
+      <Real start="1.0" unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="R_target[2,3]" valueReference="75" description="Regulation target of mode 3" causality="input" variability="continuous"> <!-- index 68 -->
+      <Real start="0.0" unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="R_target[3,1]" valueReference="76" description="Regulation target of mode 3" causality="input" variability="continuous"> <!-- index 69 -->
+      <Real start="0.0" unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="R_target[3,2]" valueReference="77" description="Regulation target of mode 3" causality="input" variability="continuous"> <!-- index 70 -->
+      <Real start="0.0" unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="R_target[3,3]" valueReference="78" description="Regulation target of mode 3" causality="input" variability="continuous"> <!-- index 71 -->
+      <Real start="1.0" unit="1"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="43" dependencies="31 32 33 34 35 36 37 38 39 40 41 42"/>
-      <Unknown index="44" dependencies="31 32 33 34 35 36 37 38 39 40 41 42"/>
-      <Unknown index="45" dependencies="31 32 33 34 35 36 37 38 39 40 41 42"/>
+      <Unknown index="43" dependencies="31 32 33 34 35 36 37 38 39 40 41 42 63 64 65 66 67 68 69 70 71"/>
+      <Unknown index="44" dependencies="31 32 33 34 35 36 37 38 39 40 41 42 63 64 65 66 67 68 69 70 71"/>
+      <Unknown index="45" dependencies="31 32 33 34 35 36 37 38 39 40 41 42 63 64 65 66 67 68 69 70 71"/>
       <Unknown index="46" dependencies=""/>
       <Unknown index="47" dependencies=""/>
       <Unknown index="48" dependencies=""/>
@@ -229,15 +256,15 @@
       <Unknown index="56" dependencies=""/>
       <Unknown index="57" dependencies=""/>
       <Unknown index="58" dependencies="31 32 33 34 35 36 37 38 39"/>
-      <Unknown index="59" dependencies="31 32 33 34 35 36 37 38 39"/>
-      <Unknown index="60" dependencies="31 32 33 34 35 36 37 38 39 40 41 42"/>
+      <Unknown index="59" dependencies="31 32 33 34 35 36 37 38 39 63 64 65 66 67 68 69 70 71"/>
+      <Unknown index="60" dependencies="31 32 33 34 35 36 37 38 39 40 41 42 63 64 65 66 67 68 69 70 71"/>
       <Unknown index="61" dependencies=""/>
       <Unknown index="62" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="43" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42"/>
-      <Unknown index="44" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42"/>
-      <Unknown index="45" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42"/>
+      <Unknown index="43" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 63 64 65 66 67 68 69 70 71"/>
+      <Unknown index="44" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 63 64 65 66 67 68 69 70 71"/>
+      <Unknown index="45" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 63 64 65 66 67 68 69 70 71"/>
       <Unknown index="46" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30"/>
       <Unknown index="47" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30"/>
       <Unknown index="48" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30"/>
@@ -251,8 +278,8 @@
       <Unknown index="56" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30"/>
       <Unknown index="57" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30"/>
       <Unknown index="58" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39"/>
-      <Unknown index="59" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39"/>
-      <Unknown index="60" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42"/>
+      <Unknown index="59" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 63 64 65 66 67 68 69 70 71"/>
+      <Unknown index="60" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 63 64 65 66 67 68 69 70 71"/>
       <Unknown index="61" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30"/>
       <Unknown index="62" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30"/>
     </InitialUnknowns>

@@ -1,10 +1,11 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="camera" guid="{2e59fd57-7f69-10bc-5f58-3715ea01557f}" description="Eye-in-hand pinhole camera at 120 Hz with r-frame latency and seeded pixel noise (physics.md §6.2)." generationTool="delta-cosim fmu-kit" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="camera" guid="{915941b6-3f77-ff98-9dbd-7aa83452668b}" description="Eye-in-hand pinhole camera at 120 Hz with r-frame latency and seeded pixel noise (physics.md §6.2)." generationTool="delta-cosim fmu-kit" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="camera" canHandleVariableCommunicationStepSize="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" canNotUseMemoryManagementFunctions="true"/>
   <UnitDefinitions>
     <Unit name="px"/>
     <Unit name="m"><BaseUnit m="1"/></Unit>
     <Unit name="s"><BaseUnit s="1"/></Unit>
+    <Unit name="1"/>
   </UnitDefinitions>
   <LogCategories>
     <Category name="logStatusWarning" description="Warnings"/>
@@ -97,6 +98,33 @@
     <ScalarVariable name="frame" valueReference="25" description="Index of the released frame (-1 before the first)" causality="output" variability="discrete" initial="calculated"> <!-- index 27 -->
       <Integer/>
     </ScalarVariable>
+    <ScalarVariable name="R_WC[1,1]" valueReference="27" description="Mounting ^W R_C (a rotation): diag(1, -1, -1) looks down (physics.md §6.2), [[0,0,1],[-1,0,0],[0,-1,0]] along +x_W (§9.1)" causality="parameter" variability="fixed" initial="exact"> <!-- index 28 -->
+      <Real start="1.0" unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="R_WC[1,2]" valueReference="28" description="Mounting ^W R_C (a rotation): diag(1, -1, -1) looks down (physics.md §6.2), [[0,0,1],[-1,0,0],[0,-1,0]] along +x_W (§9.1)" causality="parameter" variability="fixed" initial="exact"> <!-- index 29 -->
+      <Real start="0.0" unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="R_WC[1,3]" valueReference="29" description="Mounting ^W R_C (a rotation): diag(1, -1, -1) looks down (physics.md §6.2), [[0,0,1],[-1,0,0],[0,-1,0]] along +x_W (§9.1)" causality="parameter" variability="fixed" initial="exact"> <!-- index 30 -->
+      <Real start="0.0" unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="R_WC[2,1]" valueReference="30" description="Mounting ^W R_C (a rotation): diag(1, -1, -1) looks down (physics.md §6.2), [[0,0,1],[-1,0,0],[0,-1,0]] along +x_W (§9.1)" causality="parameter" variability="fixed" initial="exact"> <!-- index 31 -->
+      <Real start="0.0" unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="R_WC[2,2]" valueReference="31" description="Mounting ^W R_C (a rotation): diag(1, -1, -1) looks down (physics.md §6.2), [[0,0,1],[-1,0,0],[0,-1,0]] along +x_W (§9.1)" causality="parameter" variability="fixed" initial="exact"> <!-- index 32 -->
+      <Real start="-1.0" unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="R_WC[2,3]" valueReference="32" description="Mounting ^W R_C (a rotation): diag(1, -1, -1) looks down (physics.md §6.2), [[0,0,1],[-1,0,0],[0,-1,0]] along +x_W (§9.1)" causality="parameter" variability="fixed" initial="exact"> <!-- index 33 -->
+      <Real start="0.0" unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="R_WC[3,1]" valueReference="33" description="Mounting ^W R_C (a rotation): diag(1, -1, -1) looks down (physics.md §6.2), [[0,0,1],[-1,0,0],[0,-1,0]] along +x_W (§9.1)" causality="parameter" variability="fixed" initial="exact"> <!-- index 34 -->
+      <Real start="0.0" unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="R_WC[3,2]" valueReference="34" description="Mounting ^W R_C (a rotation): diag(1, -1, -1) looks down (physics.md §6.2), [[0,0,1],[-1,0,0],[0,-1,0]] along +x_W (§9.1)" causality="parameter" variability="fixed" initial="exact"> <!-- index 35 -->
+      <Real start="0.0" unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="R_WC[3,3]" valueReference="35" description="Mounting ^W R_C (a rotation): diag(1, -1, -1) looks down (physics.md §6.2), [[0,0,1],[-1,0,0],[0,-1,0]] along +x_W (§9.1)" causality="parameter" variability="fixed" initial="exact"> <!-- index 36 -->
+      <Real start="-1.0" unit="1"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
@@ -108,12 +136,12 @@
       <Unknown index="27" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="22" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15"/>
-      <Unknown index="23" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15"/>
-      <Unknown index="24" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15"/>
-      <Unknown index="25" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15"/>
-      <Unknown index="26" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15"/>
-      <Unknown index="27" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15"/>
+      <Unknown index="22" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 28 29 30 31 32 33 34 35 36"/>
+      <Unknown index="23" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 28 29 30 31 32 33 34 35 36"/>
+      <Unknown index="24" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 28 29 30 31 32 33 34 35 36"/>
+      <Unknown index="25" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 28 29 30 31 32 33 34 35 36"/>
+      <Unknown index="26" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 28 29 30 31 32 33 34 35 36"/>
+      <Unknown index="27" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 28 29 30 31 32 33 34 35 36"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="attitude_controller" instantiationToken="{86823dae-d8e6-59cb-1b21-3f76fbf20978}" description="Geometric PD / PD+FF attitude controller with Luenberger or Riemannian observer (physics.md 4.5-4.7)." generationTool="delta-cosim fmu-kit" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="3.0" modelName="attitude_controller" instantiationToken="{6daa787a-df95-3e47-0365-682e5e28bbd4}" description="Geometric PD / PD+FF attitude controller with Luenberger or Riemannian observer (physics.md 4.5-4.7)." generationTool="delta-cosim fmu-kit" variableNamingConvention="structured">
   <CoSimulation modelIdentifier="attitude_controller" canHandleVariableCommunicationStepSize="true" canGetAndSetFMUState="true" canSerializeFMUState="true" hasEventMode="true" providesIntermediateUpdate="false" canReturnEarlyAfterIntermediateUpdate="false"/>
   <UnitDefinitions>
     <Unit name="s"><BaseUnit s="1"/></Unit>
@@ -23,9 +23,9 @@
   </LogCategories>
   <DefaultExperiment startTime="0.0" stopTime="10.0" stepSize="0.001"/>
   <ModelVariables>
-    <Float64 name="time" valueReference="70" description="Simulation time" causality="independent" variability="continuous"/>
+    <Float64 name="time" valueReference="79" description="Simulation time" causality="independent" variability="continuous"/>
     <Float64 name="period" valueReference="0" description="Controller period (&gt; 0); it samples on this clock whatever the communication step" causality="parameter" variability="fixed" initial="exact" start="0.001" unit="s"/>
-    <Int32 name="mode" valueReference="1" description="0 = observer only (tau = 0), 1 = PD regulation to R_d, 2 = PD+FF tracking" causality="parameter" variability="fixed" initial="exact" start="2"/>
+    <Int32 name="mode" valueReference="1" description="0 = observer only (tau = 0), 1 = PD regulation to R_d, 2 = PD+FF tracking, 3 = PD regulation to the input R_target" causality="parameter" variability="fixed" initial="exact" start="2"/>
     <Int32 name="observer" valueReference="2" description="0 = none (use omega_m), 1 = Luenberger, 2 = Riemannian" causality="parameter" variability="fixed" initial="exact" start="0"/>
     <Int32 name="curvature_sign" valueReference="3" description="Sign of the curvature term of the Riemannian observer: -1 (correct), +1" causality="parameter" variability="fixed" initial="exact" start="-1"/>
     <Int32 name="feedforward" valueReference="4" description="0 = [S1] form, 1 = Lee, 2 = E67 I-scaled, 3 = E67 literal, 4 = none" causality="parameter" variability="fixed" initial="exact" start="0"/>
@@ -46,23 +46,24 @@
     <Float64 name="gamma" valueReference="29" description="Riccati discount (&gt;= 0)" causality="parameter" variability="fixed" initial="exact" start="0.0" unit="1/s"/>
     <Float64 name="R_m" valueReference="30" description="Measured attitude R_m" causality="input" variability="continuous" start="1.0 0.0 0.0 0.0 1.0 0.0 0.0 0.0 1.0" unit="1"><Dimension start="3"/><Dimension start="3"/></Float64>
     <Float64 name="omega_m" valueReference="39" description="Measured angular velocity" causality="input" variability="continuous" start="0.0 0.0 0.0" unit="rad/s"><Dimension start="3"/></Float64>
-    <Float64 name="tau" valueReference="50" description="Control torque, held over the step" causality="output" variability="discrete" initial="calculated" clocks="71" unit="N.m"><Dimension start="3"/></Float64>
-    <Float64 name="R_hat" valueReference="53" description="Observer attitude estimate R_hat" causality="output" variability="discrete" initial="calculated" clocks="71" unit="1"><Dimension start="3"/><Dimension start="3"/></Float64>
-    <Float64 name="omega_hat" valueReference="62" description="Observer angular-velocity estimate" causality="output" variability="discrete" initial="calculated" clocks="71" unit="rad/s"><Dimension start="3"/></Float64>
-    <Float64 name="e_R" valueReference="65" description="Observer attitude error |log(R_m^T R_hat)|" causality="output" variability="discrete" initial="calculated" clocks="71" unit="rad"/>
-    <Float64 name="e_track_R" valueReference="66" description="Norm of the control attitude error e_R" causality="output" variability="discrete" initial="calculated" clocks="71" unit="rad"/>
-    <Float64 name="e_track_omega" valueReference="67" description="Norm of the control velocity error e_omega" causality="output" variability="discrete" initial="calculated" clocks="71" unit="rad/s"/>
-    <Float64 name="K_P_gain" valueReference="68" description="k_P in use (N.m/rad; 1/s2 per unit inertia when gains = 1, 2)" causality="output" variability="discrete" initial="calculated" clocks="71"/>
-    <Float64 name="K_D_gain" valueReference="69" description="k_D in use (N.m.s/rad; 1/s per unit inertia when gains = 1, 2)" causality="output" variability="discrete" initial="calculated" clocks="71"/>
-    <Clock name="clock" valueReference="71" description="The sample clock: each activation is one tick of the model" causality="input" variability="discrete" intervalVariability="fixed" supportsFraction="true"><Annotations><Annotation type="org.delta-cosim"><Interval parameter="period"/></Annotation></Annotations></Clock>
+    <Float64 name="tau" valueReference="50" description="Control torque, held over the step" causality="output" variability="discrete" initial="calculated" clocks="80" unit="N.m"><Dimension start="3"/></Float64>
+    <Float64 name="R_hat" valueReference="53" description="Observer attitude estimate R_hat" causality="output" variability="discrete" initial="calculated" clocks="80" unit="1"><Dimension start="3"/><Dimension start="3"/></Float64>
+    <Float64 name="omega_hat" valueReference="62" description="Observer angular-velocity estimate" causality="output" variability="discrete" initial="calculated" clocks="80" unit="rad/s"><Dimension start="3"/></Float64>
+    <Float64 name="e_R" valueReference="65" description="Observer attitude error |log(R_m^T R_hat)|" causality="output" variability="discrete" initial="calculated" clocks="80" unit="rad"/>
+    <Float64 name="e_track_R" valueReference="66" description="Norm of the control attitude error e_R" causality="output" variability="discrete" initial="calculated" clocks="80" unit="rad"/>
+    <Float64 name="e_track_omega" valueReference="67" description="Norm of the control velocity error e_omega" causality="output" variability="discrete" initial="calculated" clocks="80" unit="rad/s"/>
+    <Float64 name="K_P_gain" valueReference="68" description="k_P in use (N.m/rad; 1/s2 per unit inertia when gains = 1, 2)" causality="output" variability="discrete" initial="calculated" clocks="80"/>
+    <Float64 name="K_D_gain" valueReference="69" description="k_D in use (N.m.s/rad; 1/s per unit inertia when gains = 1, 2)" causality="output" variability="discrete" initial="calculated" clocks="80"/>
+    <Float64 name="R_target" valueReference="70" description="Regulation target of mode 3" causality="input" variability="continuous" start="1.0 0.0 0.0 0.0 1.0 0.0 0.0 0.0 1.0" unit="1"><Dimension start="3"/><Dimension start="3"/></Float64>
+    <Clock name="clock" valueReference="80" description="The sample clock: each activation is one tick of the model" causality="input" variability="discrete" intervalVariability="fixed" supportsFraction="true"><Annotations><Annotation type="org.delta-cosim"><Interval parameter="period"/></Annotation></Annotations></Clock>
   </ModelVariables>
   <ModelStructure>
-    <Output valueReference="50" dependencies="30 39"/>
+    <Output valueReference="50" dependencies="30 39 70"/>
     <Output valueReference="53" dependencies=""/>
     <Output valueReference="62" dependencies=""/>
     <Output valueReference="65" dependencies="30"/>
-    <Output valueReference="66" dependencies="30"/>
-    <Output valueReference="67" dependencies="30 39"/>
+    <Output valueReference="66" dependencies="30 70"/>
+    <Output valueReference="67" dependencies="30 39 70"/>
     <Output valueReference="68" dependencies=""/>
     <Output valueReference="69" dependencies=""/>
   </ModelStructure>

@@ -1,10 +1,11 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="camera" instantiationToken="{5c427620-cc49-aecc-e124-6f980eac7a4f}" description="Eye-in-hand pinhole camera at 120 Hz with r-frame latency and seeded pixel noise (physics.md §6.2)." generationTool="delta-cosim fmu-kit" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="3.0" modelName="camera" instantiationToken="{178dcb50-83b6-cb25-c4ef-320b12f025b2}" description="Eye-in-hand pinhole camera at 120 Hz with r-frame latency and seeded pixel noise (physics.md §6.2)." generationTool="delta-cosim fmu-kit" variableNamingConvention="structured">
   <CoSimulation modelIdentifier="camera" canHandleVariableCommunicationStepSize="true" canGetAndSetFMUState="true" canSerializeFMUState="true" hasEventMode="true" providesIntermediateUpdate="false" canReturnEarlyAfterIntermediateUpdate="false"/>
   <UnitDefinitions>
     <Unit name="px"/>
     <Unit name="m"><BaseUnit m="1"/></Unit>
     <Unit name="s"><BaseUnit s="1"/></Unit>
+    <Unit name="1"/>
   </UnitDefinitions>
   <LogCategories>
     <Category name="logStatusWarning" description="Warnings"/>
@@ -15,7 +16,7 @@
   </LogCategories>
   <DefaultExperiment startTime="0.0" stopTime="1.0" stepSize="0.008333333333333333"/>
   <ModelVariables>
-    <Float64 name="time" valueReference="27" description="Simulation time" causality="independent" variability="continuous"/>
+    <Float64 name="time" valueReference="36" description="Simulation time" causality="independent" variability="continuous"/>
     <Float64 name="f" valueReference="0" description="Focal length (&gt; 0)" causality="parameter" variability="fixed" initial="exact" start="800.0" unit="px"/>
     <Float64 name="c_x" valueReference="1" description="Principal point, column" causality="parameter" variability="fixed" initial="exact" start="320.0" unit="px"/>
     <Float64 name="c_y" valueReference="2" description="Principal point, row" causality="parameter" variability="fixed" initial="exact" start="240.0" unit="px"/>
@@ -31,13 +32,14 @@
     <Float64 name="period" valueReference="26" description="Frame period T (&gt; 0); it samples on this clock whatever the communication step" causality="parameter" variability="fixed" initial="exact" start="0.008333333333333333" unit="s"/>
     <Float64 name="P" valueReference="14" description="Platform position x/y/z" causality="input" variability="continuous" start="0.0 0.0 -0.75" unit="m"><Dimension start="3"/></Float64>
     <Float64 name="p_ball" valueReference="17" description="Ball position x/y/z" causality="input" variability="continuous" start="0.0 0.0 -1.15" unit="m"><Dimension start="3"/></Float64>
-    <Float64 name="u" valueReference="20" description="Column of the ball centre in the released frame" causality="output" variability="discrete" initial="calculated" clocks="28" unit="px"/>
-    <Float64 name="v" valueReference="21" description="Row of the ball centre" causality="output" variability="discrete" initial="calculated" clocks="28" unit="px"/>
-    <Float64 name="d" valueReference="22" description="Apparent ball diameter" causality="output" variability="discrete" initial="calculated" clocks="28" unit="px"/>
-    <Boolean name="valid" valueReference="23" description="Ball in front of the lens and inside the image" causality="output" variability="discrete" initial="calculated" clocks="28"/>
-    <Float64 name="t_capture" valueReference="24" description="Capture time of the released frame" causality="output" variability="discrete" initial="calculated" clocks="28" unit="s"/>
-    <Int32 name="frame" valueReference="25" description="Index of the released frame (-1 before the first)" causality="output" variability="discrete" initial="calculated" clocks="28"/>
-    <Clock name="clock" valueReference="28" description="The sample clock: each activation is one tick of the model" causality="input" variability="discrete" intervalVariability="fixed" supportsFraction="true"><Annotations><Annotation type="org.delta-cosim"><Interval parameter="period"/></Annotation></Annotations></Clock>
+    <Float64 name="u" valueReference="20" description="Column of the ball centre in the released frame" causality="output" variability="discrete" initial="calculated" clocks="37" unit="px"/>
+    <Float64 name="v" valueReference="21" description="Row of the ball centre" causality="output" variability="discrete" initial="calculated" clocks="37" unit="px"/>
+    <Float64 name="d" valueReference="22" description="Apparent ball diameter" causality="output" variability="discrete" initial="calculated" clocks="37" unit="px"/>
+    <Boolean name="valid" valueReference="23" description="Ball in front of the lens and inside the image" causality="output" variability="discrete" initial="calculated" clocks="37"/>
+    <Float64 name="t_capture" valueReference="24" description="Capture time of the released frame" causality="output" variability="discrete" initial="calculated" clocks="37" unit="s"/>
+    <Int32 name="frame" valueReference="25" description="Index of the released frame (-1 before the first)" causality="output" variability="discrete" initial="calculated" clocks="37"/>
+    <Float64 name="R_WC" valueReference="27" description="Mounting ^W R_C (a rotation): diag(1, -1, -1) looks down (physics.md §6.2), [[0,0,1],[-1,0,0],[0,-1,0]] along +x_W (§9.1)" causality="parameter" variability="fixed" initial="exact" start="1.0 0.0 0.0 0.0 -1.0 0.0 0.0 0.0 -1.0" unit="1"><Dimension start="3"/><Dimension start="3"/></Float64>
+    <Clock name="clock" valueReference="37" description="The sample clock: each activation is one tick of the model" causality="input" variability="discrete" intervalVariability="fixed" supportsFraction="true"><Annotations><Annotation type="org.delta-cosim"><Interval parameter="period"/></Annotation></Annotations></Clock>
   </ModelVariables>
   <ModelStructure>
     <Output valueReference="20" dependencies=""/>
