@@ -1,4 +1,5 @@
-//! The demo's CSV files, byte for byte: `cargo xtask demo`'s three runs (same stop times,
+//! The demo's CSV files, byte for byte: `cargo xtask demo`'s runs of robotenis, observers,
+//! paddle and pingpong (same stop times,
 //! output intervals and signals as xtask/src/demo.rs) through mrsim's CLI, each file's
 //! SHA-256 compared with tests/golden/demo_csv.sha256. A change to the kit, an FMU or mrsim
 //! that moves one bit of a result fails here; a deliberate change regenerates the file with
@@ -34,6 +35,15 @@ const RUNS: &[(&str, &str, &str, &str)] = &[
         "5",
         "1/1000",
         "paddle_controller.e_track_R,paddle_controller.e_track_omega,paddle.omega[*]",
+    ),
+    (
+        "pingpong",
+        "1",
+        "1/2000",
+        "delta.P[*],ball.p[*],ball.v[*],ball.n_impacts,ball.t_impact,ball.r_t,\
+         ball.v_contact,joint_controller.tau[*],paddle_controller.e_track_R,\
+         hit_controller.phase,hit_controller.no_hit,hit_controller.t_hit,delta.theta[*],\
+         joint_controller.theta_d[*]",
     ),
 ];
 

@@ -273,3 +273,44 @@ fn pingpong_refuses_a_camera_mounting_that_is_not_a_rotation() {
     println!("{said}");
     assert!(said.contains("R_WC") && said.contains("rotation"), "{said}");
 }
+
+/// The shipped form (docs/compatibility.md, "one form for every master"): no annotations
+/// inside a component, the OMSimulator and libcosim step annotations, and exactly the
+/// connected inputs listed, each fed by one connection.
+#[test]
+fn pingpong_ssd_has_the_shipped_form() {
+    let path =
+        std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../fmus/systems/pingpong.ssd");
+    let ssd = std::fs::read_to_string(&path).expect("pingpong.ssd");
+    let attr = |line: &str, key: &str| -> String {
+        let from = line.find(&format!("{key}=\"")).expect(key) + key.len() + 2;
+        line[from..from + line[from..].find('"').expect("quote")].to_string()
+    };
+    let (mut component, mut inputs, mut fed) = (String::new(), Vec::new(), Vec::new());
+    for line in ssd.lines().map(str::trim) {
+        if line.starts_with("<ssd:Component ") {
+            component = attr(line, "name");
+        } else if line.starts_with("</ssd:Component>") {
+            component.clear();
+        } else if line.starts_with("<ssd:Annotations") {
+            assert!(
+                component.is_empty(),
+                "annotations inside component {component}"
+            );
+        } else if line.starts_with("<ssd:Connector ") && line.contains("kind=\"input\"") {
+            inputs.push(format!("{component}.{}", attr(line, "name")));
+        } else if line.starts_with("<ssd:Connection ") {
+            fed.push(format!(
+                "{}.{}",
+                attr(line, "endElement"),
+                attr(line, "endConnector")
+            ));
+        }
+    }
+    inputs.sort();
+    fed.sort();
+    assert_eq!(inputs, fed, "listed inputs = connection ends, each once");
+    assert_eq!(inputs.len(), 108);
+    assert!(ssd.contains("<oms:FixedStepMaster description=\"oms-ma\" stepSize=\"0.0005\"/>"));
+    assert!(ssd.contains("<osp:FixedStepAlgorithm baseStepSize=\"0.0005\"/>"));
+}
