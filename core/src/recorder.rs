@@ -15,7 +15,7 @@
 use std::collections::{HashMap, HashSet};
 
 use std::fs::File;
-use std::io::{BufWriter, Write};
+use std::io::Write;
 use std::path::{Path, PathBuf};
 
 use crate::system::{System, VarType};
@@ -366,12 +366,21 @@ fn push_field_bytes(line: &mut Vec<u8>, field: &str) {
 #[derive(Debug)]
 pub struct CsvRecorder {
     path: PathBuf,
-    out: BufWriter<File>,
+    file: File,
+    /// Complete rows not yet written (written whole, so the file always ends with a row).
+    buf: Vec<u8>,
+    /// Bytes of complete rows in the file.
+    committed: u64,
+    /// A write failed: the file was cut back to `committed` and takes nothing more.
+    failed: bool,
     /// The row being built, reused.
     line: Vec<u8>,
     /// Per signal: whether it is a String one (written as text).
     text: Vec<bool>,
 }
+
+/// Rows are written to the file in pieces of about this many bytes.
+const CSV_CHUNK: usize = 1 << 16;
 
 impl CsvRecorder {
     /// Creates (truncates) `path`.
@@ -382,7 +391,10 @@ impl CsvRecorder {
         })?;
         Ok(Self {
             path: path.to_path_buf(),
-            out: BufWriter::with_capacity(1 << 16, file),
+            file,
+            buf: Vec::with_capacity(CSV_CHUNK + 1024),
+            committed: 0,
+            failed: false,
             line: Vec::with_capacity(1024),
             text: Vec::new(),
         })
@@ -392,6 +404,39 @@ impl CsvRecorder {
         RecordError::Io {
             path: self.path.clone(),
             source,
+        }
+    }
+
+    /// Appends the row in `line`, writing the buffered rows when they fill a chunk.
+    fn push_line(&mut self) -> Result<(), RecordError> {
+        if self.failed {
+            return Err(self.io(std::io::Error::other("an earlier write failed")));
+        }
+        self.buf.extend_from_slice(&self.line);
+        if self.buf.len() >= CSV_CHUNK {
+            self.write_buffered()?;
+        }
+        Ok(())
+    }
+
+    /// Writes the buffered rows. When the write fails (a full disk), whatever part of them
+    /// reached the file is cut off again, so the file ends with its last complete row.
+    fn write_buffered(&mut self) -> Result<(), RecordError> {
+        if self.failed || self.buf.is_empty() {
+            return Ok(());
+        }
+        match self.file.write_all(&self.buf) {
+            Ok(()) => {
+                self.committed += self.buf.len() as u64;
+                self.buf.clear();
+                Ok(())
+            }
+            Err(e) => {
+                self.failed = true;
+                // A device or pipe (written in place) cannot be cut; a file can.
+                let _ = self.file.set_len(self.committed);
+                Err(self.io(e))
+            }
         }
     }
 }
@@ -406,7 +451,7 @@ impl Recorder for CsvRecorder {
         }
         self.text = signals.iter().map(|s| s.ty == VarType::String).collect();
         self.line.push(b'\n');
-        self.out.write_all(&self.line).map_err(|e| self.io(e))
+        self.push_line()
     }
 
     fn sample(&mut self, time: f64, values: &[f64], strings: &[String]) -> Result<(), RecordError> {
@@ -422,15 +467,22 @@ impl Recorder for CsvRecorder {
             }
         }
         self.line.push(b'\n');
-        self.out.write_all(&self.line).map_err(|e| self.io(e))
+        self.push_line()
     }
 
     fn finish(&mut self) -> Result<(), RecordError> {
-        self.out.flush().map_err(|e| self.io(e))
+        self.write_buffered()
     }
 
     fn flush(&mut self) -> Result<(), RecordError> {
-        self.out.flush().map_err(|e| self.io(e))
+        self.write_buffered()
+    }
+}
+
+impl Drop for CsvRecorder {
+    /// Rows not yet written reach the file, as a `BufWriter` would.
+    fn drop(&mut self) {
+        let _ = self.write_buffered();
     }
 }
 

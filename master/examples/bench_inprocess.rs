@@ -5,7 +5,8 @@
 //! ```text
 //! bench_inprocess SYSTEM --stop S --interval I [--csv OUT --signals a.y,b.y] [--reps N]
 //! ```
-//! Without `--csv` the recorder is a null one with no signals. Each repetition loads the
+//! Without `--csv` the recorder is a null one with no signals; an OUT ending in `.parquet` is
+//! written as Parquet. Each repetition loads the
 //! system afresh (FMU instances cannot be rewound). Prints one JSON object on stdout:
 //! `{"load_s":[..],"schedule_s":[..],"run_s":[..],"steps":N,"events":N,"samples":N,
 //! "components":N,"vmhwm_kb":N}`; on any failure, one line on stderr and exit code 1 (2 for
@@ -17,6 +18,7 @@ use std::time::Instant;
 
 use mrsim::Simulation;
 use mrsim::load;
+use mrsim::parquet_file::ParquetRecorder;
 use mrsim::rational::Rational;
 use mrsim::recorder::{CsvRecorder, RecordError, Recorder, Signal};
 use mrsim::runner::RunStats;
@@ -108,16 +110,23 @@ fn once(args: &Args) -> Result<(f64, f64, f64, RunStats, usize), String> {
         .stop(args.stop)
         .output_interval(args.interval)
         .algorithm(Algorithm::SampleHold);
-    let recorder: Box<dyn Recorder> = match &args.csv {
-        Some(p) => Box::new(CsvRecorder::create(p).map_err(|e| e.to_string())?),
-        None => Box::new(NullRecorder),
-    };
+    let csv = args.csv.clone();
     let mut sim = if args.csv.is_some() {
         builder.signals(args.signals.iter().cloned())
     } else {
         builder.record_none()
     }
-    .build_with(recorder)
+    .build_with_recorder(
+        |system, schedule| -> Result<Box<dyn Recorder>, RecordError> {
+            Ok(match &csv {
+                Some(p) if p.extension().is_some_and(|e| e == "parquet") => Box::new(
+                    ParquetRecorder::create(p, system, schedule.tick, schedule.start)?,
+                ),
+                Some(p) => Box::new(CsvRecorder::create(p)?),
+                None => Box::new(NullRecorder),
+            })
+        },
+    )
     .map_err(|e| e.to_string())?;
     let t2 = Instant::now();
     // The error names the file: `FILE: simulation failed: ...`.

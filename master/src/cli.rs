@@ -10,6 +10,7 @@ use std::sync::{Arc, Mutex};
 
 use clap::{Parser, Subcommand, ValueEnum};
 
+use crate::parquet_file::ParquetRecorder;
 use crate::plot;
 use crate::rational::Rational;
 use crate::recorder::{CsvRecorder, MemoryRecorder, RecordError, Recorder, Signal};
@@ -76,9 +77,12 @@ struct PlotArgs {
 struct RunArgs {
     #[command(flatten)]
     file: FileArgs,
-    /// Results CSV (`time,comp.var,...`).
+    /// Results file: CSV (`time,comp.var,...`) or Parquet, by extension (.csv, .parquet).
     #[arg(long, default_value = "results.csv")]
     out: PathBuf,
+    /// Results format, whatever the extension of --out.
+    #[arg(long, value_enum)]
+    format: Option<FormatArg>,
     /// Also write a PNG plot of the recorded signals.
     #[arg(long)]
     plot: Option<PathBuf>,
@@ -150,6 +154,33 @@ struct HostArgs {
 const DEFAULT_MAX_EVENTS: u64 = 1_000_000_000;
 /// Default `--max-rows`: a CSV of some GB per recorded column.
 const DEFAULT_MAX_ROWS: u64 = 100_000_000;
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+enum FormatArg {
+    /// Comma-separated text (RFC 4180), FMPy-readable.
+    Csv,
+    /// Apache Parquet: typed columns, the exact tick, units in the metadata.
+    Parquet,
+}
+
+/// `--format`, else the extension of `--out`: `.parquet` is Parquet; `.csv`, or no extension
+/// (`/dev/null`, a pipe), is CSV; anything else is bad input.
+fn results_format(out: &Path, format: Option<FormatArg>) -> Result<FormatArg, Failure> {
+    if let Some(f) = format {
+        return Ok(f);
+    }
+    let ext = out
+        .extension()
+        .map(|e| e.to_string_lossy().to_ascii_lowercase());
+    match ext.as_deref() {
+        None | Some("csv") => Ok(FormatArg::Csv),
+        Some("parquet") => Ok(FormatArg::Parquet),
+        Some(other) => Err(bad_input(format!(
+            "--out `{}`: unknown results format `.{other}` (use .csv or .parquet, or --format csv|parquet)",
+            out.display()
+        ))),
+    }
+}
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
 enum AlgorithmArg {
@@ -290,53 +321,88 @@ fn failure(e: Error, out: Option<&Path>) -> Failure {
     }
 }
 
-/// The CSV file, and the columns in memory too when a plot is drawn (as `Tee`: both get every
-/// call and are both finished; the first error is returned).
-/// The CSV is shared with [`crate::guard`], which flushes it when the process must end inside an
-/// FMI call (an FMU's exit(), a call timeout).
+/// The results file, and the columns in memory too when a plot or report is drawn (as `Tee`:
+/// both get every call and are both finished; the first error is returned).
+/// The file is shared with [`crate::guard`], which finishes it when the process must end inside
+/// an FMI call (an FMU's exit(), a call timeout).
 struct Output {
-    csv: SharedCsv,
+    file: SharedResults,
     memory: Option<MemoryRecorder>,
 }
 
-type SharedCsv = Arc<Mutex<CsvRecorder>>;
+/// The results file being written.
+enum ResultsFile {
+    Csv(CsvRecorder),
+    /// Boxed: it buffers a row group.
+    Parquet(Box<ParquetRecorder>),
+}
 
-fn csv(shared: &SharedCsv) -> std::sync::MutexGuard<'_, CsvRecorder> {
+impl ResultsFile {
+    fn get(&mut self) -> &mut dyn Recorder {
+        match self {
+            ResultsFile::Csv(r) => r,
+            ResultsFile::Parquet(r) => r.as_mut(),
+        }
+    }
+}
+
+type SharedResults = Arc<Mutex<ResultsFile>>;
+
+fn results(shared: &SharedResults) -> std::sync::MutexGuard<'_, ResultsFile> {
     shared.lock().unwrap_or_else(|e| e.into_inner())
 }
 
 impl Recorder for Output {
     fn start(&mut self, signals: &[Signal]) -> Result<(), RecordError> {
-        csv(&self.csv).start(signals)?;
+        results(&self.file).get().start(signals)?;
         self.memory.as_mut().map_or(Ok(()), |m| m.start(signals))
     }
 
     fn sample(&mut self, time: f64, values: &[f64], strings: &[String]) -> Result<(), RecordError> {
-        csv(&self.csv).sample(time, values, strings)?;
+        results(&self.file).get().sample(time, values, strings)?;
+        self.memory
+            .as_mut()
+            .map_or(Ok(()), |m| m.sample(time, values, strings))
+    }
+
+    fn sample_at(
+        &mut self,
+        tick: u64,
+        time: f64,
+        values: &[f64],
+        strings: &[String],
+    ) -> Result<(), RecordError> {
+        results(&self.file)
+            .get()
+            .sample_at(tick, time, values, strings)?;
         self.memory
             .as_mut()
             .map_or(Ok(()), |m| m.sample(time, values, strings))
     }
 
     fn finish(&mut self) -> Result<(), RecordError> {
-        let a = csv(&self.csv).finish();
+        let a = results(&self.file).get().finish();
         let b = self.memory.as_mut().map_or(Ok(()), Recorder::finish);
         a.and(b)
     }
 
     fn flush(&mut self) -> Result<(), RecordError> {
-        csv(&self.csv).flush()
+        results(&self.file).get().flush()
     }
 }
 
 /// What [`crate::guard`] calls to save the complete rows: finishes the CSV and keeps it locked
 /// (the process ends right after; no row may follow).
-fn emergency_flush(shared: SharedCsv, temp: PathBuf, partial: PathBuf) -> Box<dyn FnMut() + Send> {
+fn emergency_flush(
+    shared: SharedResults,
+    temp: PathBuf,
+    partial: PathBuf,
+) -> Box<dyn FnMut() + Send> {
     Box::new(move || {
         let t0 = std::time::Instant::now();
         while t0.elapsed() < std::time::Duration::from_secs(1) {
             if let Ok(mut c) = shared.try_lock() {
-                let _ = c.finish();
+                let _ = c.get().finish();
                 std::mem::forget(c);
                 // As a failed run: the rows so far under `<out>.partial` (StagedOutput).
                 let _ = std::fs::rename(&temp, &partial);
@@ -387,6 +453,7 @@ fn run(args: &RunArgs) -> Result<(), Failure> {
         .map(split_signals)
         .unwrap_or_default();
     refuse_outputs_named_like_inputs(args, &[])?;
+    let format = results_format(&args.out, args.format)?;
     let mut staged = StagedOutput::beside(&args.out);
     crate::guard::install();
     let results = format!(
@@ -411,22 +478,30 @@ fn run(args: &RunArgs) -> Result<(), Failure> {
     }
     let mut shared = None;
     let mut sim = b
-        .build_with_recorder(|_| {
-            let csv = Arc::new(Mutex::new(CsvRecorder::create(staged.temp())?));
-            shared = Some(Arc::clone(&csv));
+        .build_with_recorder(|system, schedule| {
+            let file = Arc::new(Mutex::new(match format {
+                FormatArg::Csv => ResultsFile::Csv(CsvRecorder::create(staged.temp())?),
+                FormatArg::Parquet => ResultsFile::Parquet(Box::new(ParquetRecorder::create(
+                    staged.temp(),
+                    system,
+                    schedule.tick,
+                    schedule.start,
+                )?)),
+            }));
+            shared = Some(Arc::clone(&file));
             Ok(Output {
-                csv,
+                file,
                 memory: (args.plot.is_some() || args.report.is_some())
                     .then(MemoryRecorder::default),
             })
         })
         .map_err(|e| failure(e, None))?;
-    if let Some(csv) = shared {
+    if let Some(shared) = shared {
         crate::guard::set_context(
             file.display().to_string(),
             results,
             Some(emergency_flush(
-                csv,
+                shared,
                 staged.temp().to_path_buf(),
                 staged.partial_path(),
             )),

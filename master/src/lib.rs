@@ -17,6 +17,7 @@ pub(crate) mod guard;
 pub mod input;
 pub(crate) mod isolate;
 pub mod load;
+pub mod parquet_file;
 pub(crate) mod plot;
 pub(crate) mod report;
 pub mod results;

@@ -1,6 +1,7 @@
 //! Results files read back (`mrsim plot results.csv`): mrsim's CSV (RFC 4180: `time` first,
 //! then one column per signal; a column that is not all numbers is a String signal) into a
-//! [`MemoryRecorder`]. CSV carries no units, so a plot of it has one panel per component.
+//! [`MemoryRecorder`]. CSV carries no units, so a plot of it has one panel per component; a
+//! Parquet file ([`crate::parquet_file::read`]) carries them, so its plot is the run's.
 
 use std::path::{Path, PathBuf};
 
@@ -14,7 +15,7 @@ pub const MAX_BYTES: u64 = 4 << 30;
 #[derive(Debug, thiserror::Error)]
 pub enum ResultsError {
     /// Not a results format mrsim reads.
-    #[error("`{}`: not a results file mrsim reads (.csv): {why}", path.display())]
+    #[error("`{}`: not a results file mrsim reads (.csv, .parquet): {why}", path.display())]
     Format {
         /// The file.
         path: PathBuf,
@@ -49,16 +50,15 @@ pub fn read(path: &Path) -> Result<MemoryRecorder, ResultsError> {
     match ext.as_deref() {
         Some("csv") => {}
         Some("parquet") => {
-            return Err(ResultsError::Format {
+            return crate::parquet_file::read(path).map_err(|why| ResultsError::Format {
                 path: path.to_path_buf(),
-                why: "Parquet results are not written or read by this build yet (README, Results)"
-                    .into(),
+                why,
             });
         }
         _ => {
             return Err(ResultsError::Format {
                 path: path.to_path_buf(),
-                why: "the extension must be .csv".into(),
+                why: "the extension must be .csv or .parquet".into(),
             });
         }
     }

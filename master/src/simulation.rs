@@ -444,14 +444,15 @@ impl SimulationBuilder {
 
     /// Loads and schedules the system, recording into `recorder`.
     pub fn build_with<R: Recorder>(self, recorder: R) -> Result<Simulation<R>, Error> {
-        self.build_with_recorder(|_| Ok(recorder))
+        self.build_with_recorder(|_, _| Ok(recorder))
     }
 
     /// Loads and schedules the system, then makes the recorder with `make` (given the
-    /// system), so that nothing (no results file) is created when loading fails.
+    /// system and its schedule), so that nothing (no results file) is created when loading
+    /// fails.
     pub fn build_with_recorder<R: Recorder>(
         self,
-        make: impl FnOnce(&System) -> Result<R, RecordError>,
+        make: impl FnOnce(&System, &Schedule) -> Result<R, RecordError>,
     ) -> Result<Simulation<R>, Error> {
         let overrides = self.overrides()?;
         let file = self.file();
@@ -497,7 +498,7 @@ impl SimulationBuilder {
         } else {
             None
         };
-        let recorder = make(&loaded.system).map_err(Error::Recorder)?;
+        let recorder = make(&loaded.system, &schedule).map_err(Error::Recorder)?;
         let mut warnings = loaded.warnings;
         let schedule_warnings = schedule.warnings.iter();
         warnings.extend(schedule_warnings.map(|w| format!("{}: {w}", file.display())));

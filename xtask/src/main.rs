@@ -34,6 +34,8 @@ tasks:
   platforms  fmus, then the platform tests alone
   demo       build everything (release) and run the demo
   bench      [--quick] time mrsim against FMPy and libcosim (release); target/bench/results.json
+             [--recording] only part (e), the cost of recording (CSV, Parquet), on the
+             FMUs already packaged; target/bench/recording.md
   help       print this message
 
 exit codes: 0 done, 1 a step failed, 2 the machine lacks something (the message says what)";
@@ -95,7 +97,7 @@ fn dispatch(args: &[String]) -> Result<()> {
     let task = args.first().map(String::as_str).unwrap_or("help");
     if let Some(extra) = args
         .get(1)
-        .filter(|a| !(task == "bench" && *a == "--quick"))
+        .filter(|a| !(task == "bench" && (*a == "--quick" || *a == "--recording")))
     {
         anyhow::bail!(SetupError(format!(
             "unexpected argument `{extra}`\n\n{USAGE}"
@@ -120,6 +122,9 @@ fn dispatch(args: &[String]) -> Result<()> {
             platforms::run(&ctx, &setup::venv(&ctx)?)
         }
         "demo" => demo::run(&Ctx::new()?),
+        "bench" if args.get(1).is_some_and(|a| a == "--recording") => {
+            bench::run_recording(&Ctx::new()?)
+        }
         "bench" => bench::run(&Ctx::new()?, args.get(1).is_some()),
         other => anyhow::bail!(SetupError(format!("unknown task `{other}`\n\n{USAGE}"))),
     }

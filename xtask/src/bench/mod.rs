@@ -10,12 +10,13 @@
 //! - `systems`: the generated .ssd/.ssp files (chains, random DAGs).
 //! - `peers`: running one peer (mrsim in-process or as a process, peers.py) and reading the
 //!   JSON line it prints.
-//! - `cases`: what is measured: parts (a), (b, c) and (d).
+//! - `cases`: what is measured: parts (a), (b, c) and (d); `recording`: part (e).
 //! - `results`: the measured data and target/bench/results.json.
 //! - `report`: the markdown table and the targets.
 
 mod cases;
 mod peers;
+mod recording;
 mod report;
 mod results;
 mod systems;
@@ -56,6 +57,40 @@ pub const SIZES: [usize; 3] = [10, 100, 1000];
 pub const TOPOLOGIES: [&str; 2] = ["chain", "random DAG"];
 /// Inputs per component of the random DAG: summing_lag's u[1]..u[10].
 pub const DAG_INPUTS: usize = 10;
+
+/// `cargo xtask bench --recording`: part (e) alone (robotenis 1 min and 1 h), on the FMUs already in
+/// target/fmus (`cargo xtask fmus`).
+pub fn run_recording(ctx: &Ctx) -> Result<()> {
+    exec(
+        Command::new(&ctx.cargo)
+            .args(["build", "--release", "-p", "mrsim", "--bin", "mrsim"])
+            .args(["--example", "bench_inprocess"])
+            .current_dir(&ctx.root),
+    )
+    .context("building mrsim (release) failed")?;
+    let dir = ctx.target().join("bench");
+    fs::create_dir_all(dir.join("out"))
+        .with_context(|| format!("cannot create {}", ctx.show(&dir)))?;
+    let release = ctx.target().join("release");
+    let tools = Tools {
+        mrsim: release.join("mrsim"),
+        inprocess: release.join("examples").join("bench_inprocess"),
+        monolithic: PathBuf::new(),
+        python: Err("not used".into()),
+        peers_py: PathBuf::new(),
+        taskset: false,
+        dir,
+    };
+    let fmu = ctx.fmu_dir().join("first_order.fmu");
+    if !fmu.is_file() {
+        bail!("{} is missing: run `cargo xtask fmus`", ctx.show(&fmu));
+    }
+    let md = recording::part_e(ctx, &tools, &fmu, 5, false)?;
+    println!("{md}");
+    let path = tools.dir.join("recording.md");
+    fs::write(&path, &md).with_context(|| format!("cannot write {}", ctx.show(&path)))?;
+    Ok(())
+}
 
 /// What the runs need: the binaries, python, the generated files.
 struct Tools {
@@ -143,7 +178,8 @@ pub fn run(ctx: &Ctx, quick: bool) -> Result<()> {
         scale_stop_s,
         scaling,
     };
-    let md = report::table(&results);
+    let mut md = report::table(&results);
+    md.push_str(&recording::part_e(ctx, &tools, &fmu, reps, quick)?);
     println!("{md}");
     let json_path = tools.dir.join("results.json");
     fs::write(&json_path, results::json(&results)?)
