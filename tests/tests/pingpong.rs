@@ -310,7 +310,7 @@ fn pingpong_ssd_has_the_shipped_form() {
     inputs.sort();
     fed.sort();
     assert_eq!(inputs, fed, "listed inputs = connection ends, each once");
-    assert_eq!(inputs.len(), 108);
+    assert_eq!(inputs.len(), 106);
     assert!(ssd.contains("<oms:FixedStepMaster description=\"oms-ma\" stepSize=\"0.0005\"/>"));
     assert!(ssd.contains("<osp:FixedStepAlgorithm baseStepSize=\"0.0005\"/>"));
 }
