@@ -464,13 +464,7 @@ pub fn read(path: &Path) -> Result<MemoryRecorder, String> {
             || name.split('.').next().unwrap_or(&name).to_string(),
             |d| d.component.clone(),
         );
-        let component = components
-            .iter()
-            .position(|c| *c == comp)
-            .unwrap_or_else(|| {
-                components.push(comp);
-                components.len() - 1
-            });
+        let component = crate::results::component_index(&mut components, comp);
         let ty = match descr.column(i).physical_type() {
             Physical::DOUBLE | Physical::FLOAT => VarType::Real,
             Physical::INT32 | Physical::INT64 => VarType::Integer,

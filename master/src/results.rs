@@ -114,13 +114,7 @@ fn parse(path: &Path, bytes: &[u8]) -> Result<MemoryRecorder, ResultsError> {
     for (name, column) in names.into_iter().zip(cells) {
         let numbers: Option<Vec<f64>> = column.iter().map(|c| c.parse().ok()).collect();
         let comp = name.split('.').next().unwrap_or(&name).to_string();
-        let component = components
-            .iter()
-            .position(|c| *c == comp)
-            .unwrap_or_else(|| {
-                components.push(comp);
-                components.len() - 1
-            });
+        let component = component_index(&mut components, comp);
         let (ty, values) = match numbers {
             Some(v) => (VarType::Real, v),
             None => {
@@ -140,6 +134,17 @@ fn parse(path: &Path, bytes: &[u8]) -> Result<MemoryRecorder, ResultsError> {
     }
     rec.finished = true;
     Ok(rec)
+}
+
+/// The index of component `comp` in `components`, appended when new (first-seen order).
+pub(crate) fn component_index(components: &mut Vec<String>, comp: String) -> usize {
+    components
+        .iter()
+        .position(|c| *c == comp)
+        .unwrap_or_else(|| {
+            components.push(comp);
+            components.len() - 1
+        })
 }
 
 #[cfg(test)]
@@ -163,7 +168,7 @@ mod tests {
         let e = parse(Path::new("r.csv"), b"t,a\n0,1\n").unwrap_err();
         assert_eq!(
             e.to_string(),
-            "`r.csv`: not a results file mrsim reads (.csv): its first column is not `time`"
+            "`r.csv`: not a results file mrsim reads (.csv, .parquet): its first column is not `time`"
         );
         let e = parse(Path::new("r.csv"), b"time,a\n0,1\nx,2\n").unwrap_err();
         assert_eq!(e.to_string(), "`r.csv` line 3: time `x` is not a number");

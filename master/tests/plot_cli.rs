@@ -59,16 +59,17 @@ fn plot_bad_input_is_one_error_line_and_exit_2() {
     let dir = tempfile::tempdir().unwrap();
     std::fs::write(dir.path().join("r.csv"), CSV).unwrap();
     std::fs::write(dir.path().join("r.txt"), CSV).unwrap();
+    std::fs::write(dir.path().join("csv.parquet"), CSV).unwrap();
     std::fs::write(dir.path().join("bad.csv"), "time,a\n0,1\nzero,2\n").unwrap();
     std::fs::write(dir.path().join("notime.csv"), "t,a\n0,1\n").unwrap();
     let cases: &[(&[&str], &str)] = &[
         (
             &["plot", "r.txt", "--out", "p.html"],
-            "`r.txt`: not a results file mrsim reads (.csv): the extension must be .csv",
+            "`r.txt`: not a results file mrsim reads (.csv, .parquet): the extension must be .csv or .parquet",
         ),
         (
-            &["plot", "r.parquet", "--out", "p.html"],
-            "Parquet results are not written or read by this build yet",
+            &["plot", "csv.parquet", "--out", "p.html"],
+            "`csv.parquet`: not a results file mrsim reads (.csv, .parquet): ",
         ),
         (
             &["plot", "r.csv", "--out", "p.svg"],
