@@ -40,6 +40,9 @@ enum Command {
     Validate(FileArgs),
     /// Plot a results file (`mrsim run`'s CSV) as a PNG or as an interactive HTML page.
     Plot(PlotArgs),
+    /// Parameter sweeps and Monte Carlo runs of one system (docs/sweeps.md).
+    #[command(subcommand)]
+    Sweep(SweepCommand),
     /// Internal (`--isolate`): host one FMU instance, serving calls over two descriptors.
     #[command(name = "__unit-host", hide = true)]
     UnitHost(HostArgs),
@@ -127,6 +130,62 @@ fn parse_seconds(s: &str) -> Result<std::time::Duration, String> {
     std::time::Duration::try_from_secs_f64(x).map_err(|_| format!("`{s}`: not a duration"))
 }
 
+#[derive(Debug, Subcommand)]
+enum SweepCommand {
+    /// Run the plan's variants on this machine (--jobs at a time), or one task's (--index).
+    Run(SweepRunArgs),
+    /// Write the sbatch script of a Slurm job array (--slurm), or list the variants.
+    Plan(SweepPlanArgs),
+    /// Merge the per-task results in DIR into DIR/summary.csv and DIR/timings.csv.
+    Collect {
+        /// The results folder (`--out` of `sweep run` and `sweep plan`).
+        dir: PathBuf,
+    },
+    /// Check the plan against its system; nothing is run.
+    Validate {
+        /// PLAN.toml.
+        plan: PathBuf,
+    },
+}
+
+#[derive(Debug, clap::Args)]
+struct SweepRunArgs {
+    /// PLAN.toml.
+    plan: PathBuf,
+    /// Variants run at once, each in a process of its own (default: the number of CPUs).
+    #[arg(long, conflicts_with = "index")]
+    jobs: Option<usize>,
+    /// Run only task I (variants I*chunk .. I*chunk+chunk-1) in this process: a Slurm array
+    /// task ($SLURM_ARRAY_TASK_ID), a Kubernetes Indexed Job ($JOB_COMPLETION_INDEX), an
+    /// HTCondor job ($(Process)).
+    #[arg(long, value_name = "I")]
+    index: Option<usize>,
+    /// Variants per task with --index.
+    #[arg(long, default_value_t = 1, value_name = "K", requires = "index")]
+    chunk: usize,
+    /// The results folder.
+    #[arg(long, default_value = "sweep")]
+    out: PathBuf,
+}
+
+#[derive(Debug, clap::Args)]
+struct SweepPlanArgs {
+    /// PLAN.toml.
+    plan: PathBuf,
+    /// Write OUT/sweep.sbatch: a job array, one task per --chunk variants.
+    #[arg(long)]
+    slurm: bool,
+    /// Array tasks running at once (`--array=0-N%M`); default: no limit.
+    #[arg(long, value_name = "M", requires = "slurm")]
+    tasks: Option<usize>,
+    /// Variants per array task.
+    #[arg(long, default_value_t = 1, value_name = "K")]
+    chunk: usize,
+    /// The results folder the tasks write to.
+    #[arg(long, default_value = "sweep")]
+    out: PathBuf,
+}
+
 /// The hidden host subcommand's arguments (see `isolate`).
 #[derive(Debug, clap::Args)]
 struct HostArgs {
@@ -198,6 +257,7 @@ pub fn main_with_args(args: impl IntoIterator<Item = OsString>) -> ExitCode {
         Command::Info(args) => info(&args),
         Command::Validate(args) => validate(&args),
         Command::Plot(args) => plot_results(&args),
+        Command::Sweep(command) => sweep(&command),
         Command::UnitHost(h) => {
             let clock_intervals = match h
                 .clocks
@@ -522,6 +582,151 @@ fn run(args: &RunArgs) -> Result<(), Failure> {
         })?;
     }
     Ok(())
+}
+
+fn sweep_failure(e: crate::sweep::SweepError) -> Failure {
+    Failure {
+        code: e.code,
+        message: e.message,
+    }
+}
+
+/// `mrsim sweep ...` (docs/sweeps.md).
+fn sweep(command: &SweepCommand) -> Result<(), Failure> {
+    use crate::sweep;
+    let exe = || {
+        std::env::current_exe().map_err(|e| Failure {
+            code: 1,
+            message: format!("cannot find the mrsim binary to run the variants: {e}"),
+        })
+    };
+    match command {
+        SweepCommand::Run(args) => {
+            let plan = sweep::load(&args.plan).map_err(sweep_failure)?;
+            if args.chunk == 0 {
+                return Err(bad_input("--chunk must be at least 1"));
+            }
+            if let Some(index) = args.index {
+                let failed =
+                    sweep::run_index(&plan, index, args.chunk, &args.out).map_err(sweep_failure)?;
+                return if failed == 0 {
+                    Ok(())
+                } else {
+                    Err(Failure {
+                        code: 1,
+                        message: format!(
+                            "{}: task {index}: {failed} variant(s) failed (recorded in `{}`)",
+                            args.plan.display(),
+                            args.out.join("parts").display()
+                        ),
+                    })
+                };
+            }
+            let jobs = args.jobs.unwrap_or_else(|| {
+                std::thread::available_parallelism().map_or(1, std::num::NonZero::get)
+            });
+            if jobs == 0 {
+                return Err(bad_input("--jobs must be at least 1"));
+            }
+            let s = sweep::run_local(
+                &exe()?,
+                &plan,
+                jobs,
+                &args.out,
+                std::io::stderr().is_terminal(),
+            )
+            .map_err(sweep_failure)?;
+            let table = args.out.join("summary.csv");
+            println!(
+                "{} variants in {:.2} s ({:.2} per second, --jobs {jobs}): {}",
+                s.variants,
+                s.wall,
+                s.variants as f64 / s.wall.max(1e-9),
+                table.display()
+            );
+            if s.failed > 0 {
+                return Err(Failure {
+                    code: 1,
+                    message: format!(
+                        "{}: {} of {} variants failed (status, exit and error in `{}`)",
+                        args.plan.display(),
+                        s.failed,
+                        s.variants,
+                        table.display()
+                    ),
+                });
+            }
+            Ok(())
+        }
+        SweepCommand::Plan(args) => {
+            let plan = sweep::load(&args.plan).map_err(sweep_failure)?;
+            if args.chunk == 0 {
+                return Err(bad_input("--chunk must be at least 1"));
+            }
+            if args.tasks == Some(0) {
+                return Err(bad_input("--tasks must be at least 1"));
+            }
+            if args.slurm {
+                let path = sweep::write_slurm(&exe()?, &plan, &args.out, args.tasks, args.chunk)
+                    .map_err(sweep_failure)?;
+                println!("{}", path.display());
+                return Ok(());
+            }
+            let variants = sweep::plan::expand(&plan);
+            sweep::validate(&plan, &variants).map_err(sweep_failure)?;
+            let mut text = String::from("index");
+            for p in &plan.parameters {
+                text.push(',');
+                crate::recorder::push_field(&mut text, &p.name);
+            }
+            text.push('\n');
+            for v in &variants {
+                text += &v.index.to_string();
+                for x in &v.values {
+                    text.push(',');
+                    crate::recorder::push_field(&mut text, x);
+                }
+                text.push('\n');
+            }
+            print!("{text}");
+            Ok(())
+        }
+        SweepCommand::Collect { dir } => {
+            let c = sweep::collect(dir).map_err(sweep_failure)?;
+            println!(
+                "{} variants, {} failed, {} missing: {}",
+                c.variants,
+                c.failed,
+                c.missing.len(),
+                dir.join("summary.csv").display()
+            );
+            if !c.missing.is_empty() {
+                let shown: Vec<String> = c.missing.iter().take(10).map(usize::to_string).collect();
+                return Err(Failure {
+                    code: 1,
+                    message: format!(
+                        "`{}`: no result for variant(s) {}{}",
+                        dir.display(),
+                        shown.join(", "),
+                        if c.missing.len() > 10 { ", ..." } else { "" }
+                    ),
+                });
+            }
+            Ok(())
+        }
+        SweepCommand::Validate { plan } => {
+            let p = sweep::load(plan).map_err(sweep_failure)?;
+            let variants = sweep::plan::expand(&p);
+            sweep::validate(&p, &variants).map_err(sweep_failure)?;
+            println!(
+                "{}: {} variants, {} metrics: ok",
+                plan.display(),
+                variants.len(),
+                p.metrics.len()
+            );
+            Ok(())
+        }
+    }
 }
 
 /// The report's text of a finished run: the system as `mrsim info` shows it, the warnings

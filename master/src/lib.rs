@@ -23,6 +23,7 @@ pub mod results;
 pub mod simulate;
 pub mod simulation;
 pub mod ssp;
+pub mod sweep;
 pub mod text;
 pub(crate) mod xml;
 
