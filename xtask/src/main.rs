@@ -9,6 +9,7 @@ mod fmus;
 mod platforms;
 mod python;
 mod setup;
+mod slurm;
 mod ssp;
 mod test;
 mod util;
@@ -27,13 +28,19 @@ tasks:
   fmus       check the set-up, build every FMU crate for linux64, win64 and aarch64-linux
              (profile fmu, in target/cross), package target/fmus/<name>.fmu and
              target/fmus/<system>.ssp for each fmus/systems/*.ssd
-  test       fmus, then `cargo test --workspace`, then the Python package's wheel (maturin,
+  test       fmus, then `cargo test --workspace`, then a sweep as a Slurm job array
+             (slurm-test), then the Python package's wheel (maturin,
              installed into .venv) and the Python interop tests (pytest in .venv), then the
              platform tests (binary checks, win64 under wine64, aarch64-linux
              under qemu-aarch64)
   platforms  fmus, then the platform tests alone
   demo       build everything (release) and run the demo
   bench      [--quick] time mrsim against FMPy and libcosim (release); target/bench/results.json
+  slurm-test the `slurm` phase of `test` alone: a single-node Slurm (slurm-wlm and munge,
+             installed when missing) runs a sweep as a job array; its table must equal the
+             local run's (docs/sweeps.md)
+  sweep-demo robotenis Monte Carlo (4 ball speeds x 16 camera noise seeds, 3 s each):
+             target/sweep-demo/summary.csv and a plot of tracking error against speed
   help       print this message
 
 exit codes: 0 done, 1 a step failed, 2 the machine lacks something (the message says what)";
@@ -121,6 +128,7 @@ fn dispatch(args: &[String]) -> Result<()> {
         }
         "demo" => demo::run(&Ctx::new()?),
         "bench" => bench::run(&Ctx::new()?, args.get(1).is_some()),
+        "slurm-test" => slurm::run(&Ctx::new()?),
         other => anyhow::bail!(SetupError(format!("unknown task `{other}`\n\n{USAGE}"))),
     }
 }

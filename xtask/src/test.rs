@@ -12,7 +12,7 @@ use anyhow::{Context, Result};
 
 use crate::cross::{self, Need};
 use crate::util::exec;
-use crate::{Ctx, fmus, platforms, python, setup};
+use crate::{Ctx, fmus, platforms, python, setup, slurm};
 
 pub fn run(ctx: &Ctx) -> Result<()> {
     let mut python = PathBuf::new();
@@ -36,6 +36,8 @@ pub fn run(ctx: &Ctx) -> Result<()> {
                     .env(fmu_packaging::testing::DIR_VARIABLE, ctx.fmu_dir()),
             )
         })?;
+        // A sweep as a Slurm job array against the same sweep run locally (docs/sweeps.md).
+        phase("slurm", &mut || slurm::run(ctx))?;
         phase("venv", &mut || setup::venv(ctx).map(|p| python = p))?;
         phase("wheel", &mut || python::wheel(ctx, &python).map(drop))?;
         phase("browser", &mut || setup::chromium().map(|b| browser = b))?;
