@@ -141,6 +141,20 @@ enum SweepCommand {
         /// The results folder (`--out` of `sweep run` and `sweep plan`).
         dir: PathBuf,
     },
+    /// Plot a metric of a summary table against a parameter (median and spread), as PNG.
+    Plot {
+        /// DIR/summary.csv.
+        summary: PathBuf,
+        /// The parameter column (x axis).
+        #[arg(long)]
+        x: String,
+        /// The metric column (y axis).
+        #[arg(long)]
+        y: String,
+        /// FILE.png.
+        #[arg(long)]
+        out: PathBuf,
+    },
     /// Check the plan against its system; nothing is run.
     Validate {
         /// PLAN.toml.
@@ -712,6 +726,11 @@ fn sweep(command: &SweepCommand) -> Result<(), Failure> {
                     ),
                 });
             }
+            Ok(())
+        }
+        SweepCommand::Plot { summary, x, y, out } => {
+            let runs = sweep::plot(summary, x, y, out).map_err(sweep_failure)?;
+            println!("{runs} runs: {}", out.display());
             Ok(())
         }
         SweepCommand::Validate { plan } => {

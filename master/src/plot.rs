@@ -198,10 +198,226 @@ pub fn plot(path: &Path, rec: &MemoryRecorder) -> Result<(), PlotError> {
     draw().map_err(|e| fail(e.to_string()))
 }
 
+/// The median, quartiles and extremes of `values` (sorted in place; not empty).
+pub(crate) fn spread(values: &mut [f64]) -> [f64; 5] {
+    values.sort_by(f64::total_cmp);
+    let q = |p: f64| {
+        // Linear between the closest ranks (numpy's default).
+        let h = p * (values.len() - 1) as f64;
+        let (i, f) = (h.floor() as usize, h - h.floor());
+        let next = values[(i + 1).min(values.len() - 1)];
+        values[i] + f * (next - values[i])
+    };
+    [q(0.0), q(0.25), q(0.5), q(0.75), q(1.0)]
+}
+
+/// Width and height of the sweep plot, px.
+pub const SPREAD_SIZE: (u32, u32) = (900, 600);
+
+/// A PNG of a sweep metric against a parameter (`mrsim sweep plot`): at each x, every run as
+/// a dot, the interquartile range as a bar, min to max as a thin line, and the medians
+/// joined by a line. `groups` are (x, the runs' values), sorted by x.
+pub fn plot_spread(
+    path: &Path,
+    title: &str,
+    x_desc: &str,
+    y_desc: &str,
+    groups: &[(f64, Vec<f64>)],
+) -> Result<(), PlotError> {
+    let fail = |message: String| PlotError {
+        path: path.to_path_buf(),
+        message,
+    };
+    let finite: Vec<(f64, Vec<f64>)> = groups
+        .iter()
+        .map(|(x, v)| (*x, v.iter().copied().filter(|v| v.is_finite()).collect()))
+        .filter(|(x, v): &(f64, Vec<f64>)| x.is_finite() && !v.is_empty())
+        .collect();
+    if finite.is_empty() {
+        return Err(fail("no finite value to plot".into()));
+    }
+    font().map_err(fail)?;
+    let root = BitMapBackend::new(path, SPREAD_SIZE).into_drawing_area();
+    draw_spread(&root, title, x_desc, y_desc, &finite)
+        .and_then(|()| root.present().map_err(|e| e.to_string()))
+        .map_err(fail)
+}
+
+/// Draws [`plot_spread`]'s chart on `root`; `groups` sorted by x, finite, none empty.
+fn draw_spread<DB: DrawingBackend>(
+    root: &DrawingArea<DB, plotters::coord::Shift>,
+    title: &str,
+    x_desc: &str,
+    y_desc: &str,
+    groups: &[(f64, Vec<f64>)],
+) -> Result<(), String> {
+    let (x0, x1) = (groups[0].0, groups[groups.len() - 1].0);
+    let xpad = if x1 > x0 { (x1 - x0) * 0.08 } else { 1.0 };
+    let all = groups.iter().flat_map(|(_, v)| v.iter().copied());
+    let (lo, hi) = all.fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), v| {
+        (a.min(v), b.max(v))
+    });
+    let ypad = if hi > lo { (hi - lo) * 0.08 } else { 1.0 };
+    let stats: Vec<(f64, [f64; 5])> = groups
+        .iter()
+        .map(|(x, v)| (*x, spread(&mut v.clone())))
+        .collect();
+    // Bar half-width: an eighth of the spacing, so neighbours never touch.
+    let half = if groups.len() > 1 {
+        (x1 - x0) / (groups.len() - 1) as f64 * 0.12
+    } else {
+        0.1
+    };
+    let e = |e: DrawingAreaErrorKind<DB::ErrorType>| e.to_string();
+    root.fill(&WHITE).map_err(e)?;
+    // Non-negative metrics (errors, times) start at 0 when the data are close to it.
+    let y_from = if lo >= 0.0 {
+        (lo - ypad).max(0.0)
+    } else {
+        lo - ypad
+    };
+    let mut chart = ChartBuilder::on(root)
+        .caption(title, ("sans-serif", 20))
+        .margin(15)
+        .x_label_area_size(45)
+        .y_label_area_size(90)
+        // Headroom above the data for the legend, so it hides no run.
+        .build_cartesian_2d((x0 - xpad)..(x1 + xpad), y_from..(hi + 4.0 * ypad))
+        .map_err(e)?;
+    chart
+        .configure_mesh()
+        .light_line_style(RGBColor(248, 248, 248))
+        .x_desc(x_desc)
+        .y_desc(y_desc)
+        .label_style(("sans-serif", 14))
+        .draw()
+        .map_err(e)?;
+    let (blue, grey) = (COLORS[0], COLORS[7]);
+    chart
+        .draw_series(
+            stats
+                .iter()
+                .map(|(x, s)| PathElement::new([(*x, s[0]), (*x, s[4])], grey.stroke_width(1))),
+        )
+        .map_err(e)?
+        .label("min to max")
+        .legend(move |(x, y)| PathElement::new([(x, y), (x + 20, y)], grey.stroke_width(1)));
+    chart
+        .draw_series(stats.iter().map(|(x, s)| {
+            Rectangle::new(
+                [(*x - half, s[1]), (*x + half, s[3])],
+                blue.mix(0.3).filled(),
+            )
+        }))
+        .map_err(e)?
+        .label("interquartile range")
+        .legend(move |(x, y)| {
+            Rectangle::new([(x, y - 5), (x + 20, y + 5)], blue.mix(0.3).filled())
+        });
+    chart
+        .draw_series(groups.iter().flat_map(|(x, v)| {
+            v.iter()
+                .map(move |&y| Circle::new((*x + half * 1.6, y), 2, grey.filled()))
+        }))
+        .map_err(e)?
+        .label("runs")
+        .legend(move |(x, y)| Circle::new((x + 10, y), 2, grey.filled()));
+    chart
+        .draw_series(LineSeries::new(
+            stats.iter().map(|(x, s)| (*x, s[2])),
+            blue.stroke_width(2),
+        ))
+        .map_err(e)?
+        .label("median")
+        .legend(move |(x, y)| PathElement::new([(x, y), (x + 20, y)], blue.stroke_width(2)));
+    chart
+        .configure_series_labels()
+        .position(SeriesLabelPosition::UpperLeft)
+        .background_style(WHITE.mix(0.8))
+        .border_style(BLACK)
+        .label_font(("sans-serif", 14))
+        .draw()
+        .map_err(e)?;
+    Ok(())
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
     use crate::recorder::{Signal, Source};
+
+    #[test]
+    fn spread_is_min_quartiles_median_max() {
+        assert_eq!(
+            spread(&mut [4.0, 1.0, 3.0, 2.0, 5.0]),
+            [1.0, 2.0, 3.0, 4.0, 5.0]
+        );
+        assert_eq!(spread(&mut [2.0, 1.0]), [1.0, 1.25, 1.5, 1.75, 2.0]);
+        assert_eq!(spread(&mut [7.0]), [7.0; 5]);
+    }
+
+    #[test]
+    fn the_spread_plot_has_a_bar_per_x_at_its_quartiles() {
+        if font().is_err() {
+            return; // writes_a_png_or_names_the_missing_font covers the error
+        }
+        let (w, h) = SPREAD_SIZE;
+        let mut buf = vec![0u8; (w * h * 3) as usize];
+        let groups: Vec<(f64, Vec<f64>)> = (1..=4)
+            .map(|k| {
+                (
+                    k as f64,
+                    (0..9).map(|i| k as f64 + 0.1 * i as f64).collect(),
+                )
+            })
+            .collect();
+        {
+            let root = BitMapBackend::with_buffer(&mut buf, SPREAD_SIZE).into_drawing_area();
+            draw_spread(&root, "t", "x", "y", &groups).unwrap();
+            root.present().unwrap();
+        }
+        // The interquartile bars' fill: COLORS[0] at 30 % on white (188, 214, 232), or on a
+        // grid line (170, 197, 215); not the median line itself (31, 119, 180).
+        let fill = |x: u32, y: u32| {
+            let i = ((y * w + x) * 3) as usize;
+            let (r, b) = (buf[i] as i32, buf[i + 2] as i32);
+            (160..=200).contains(&r) && b - r >= 35
+        };
+        // Per column, the top of a filled run of at least 20 px: a bar (about 40 px tall
+        // here), not the legend's 11 px swatch.
+        let bar_top = |x: u32| {
+            let (mut run, mut top) = (0, 0);
+            for y in 0..h {
+                if fill(x, y) {
+                    if run == 0 {
+                        top = y;
+                    }
+                    run += 1;
+                    if run >= 20 {
+                        return Some(top);
+                    }
+                } else {
+                    run = 0;
+                }
+            }
+            None
+        };
+        let columns: Vec<Option<u32>> = (0..w).map(bar_top).collect();
+        // Bars are clusters of such columns (grid lines and the median line cross them).
+        let mut tops: Vec<u32> = Vec::new();
+        let mut last = None;
+        for (x, top) in columns.iter().enumerate() {
+            let Some(top) = *top else { continue };
+            match (last, tops.last_mut()) {
+                (Some(l), Some(t)) if x - l <= 20 => *t = (*t).min(top),
+                _ => tops.push(top),
+            }
+            last = Some(x);
+        }
+        assert_eq!(tops.len(), 4, "one bar per x: {tops:?}");
+        // The quartiles rise with x (1.2-1.6, 2.2-2.6, ...): each bar's top is higher up.
+        assert!(tops.windows(2).all(|t| t[1] < t[0]), "{tops:?}");
+    }
 
     fn rec() -> MemoryRecorder {
         let sig = |name: &str, unit: Option<&str>| Signal {

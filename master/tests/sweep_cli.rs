@@ -303,3 +303,105 @@ fn bad_plans_fail_before_running_with_one_line_and_exit_2() {
     assert_eq!(o.status.code(), Some(2));
     assert!(error_lines(&o)[0].contains("missing.toml"));
 }
+
+/// A summary table as `mrsim sweep run` writes it: 3 speeds x 4 seeds, one failed row.
+const SUMMARY: &str = "index,s,seed,e,status,exit,error\n\
+    0,0.5,1,0.001,ok,0,\n1,0.5,2,0.002,ok,0,\n2,0.5,3,0.003,ok,0,\n3,0.5,4,,failed,1,\"x, y\"\n\
+    4,1,1,0.004,ok,0,\n5,1,2,0.005,ok,0,\n6,1,3,0.006,ok,0,\n7,1,4,0.007,ok,0,\n\
+    8,2,1,0.008,ok,0,\n9,2,2,0.009,ok,0,\n10,2,3,0.01,ok,0,\n11,2,4,0.011,ok,0,\n";
+
+#[test]
+fn sweep_plot_writes_a_png_of_the_ok_rows() {
+    let dir = tempfile::tempdir().unwrap();
+    let d = dir.path();
+    std::fs::write(d.join("summary.csv"), SUMMARY).unwrap();
+    let o = mrsim(
+        &[
+            "sweep",
+            "plot",
+            "summary.csv",
+            "--x",
+            "s",
+            "--y",
+            "e",
+            "--out",
+            "e.png",
+        ],
+        d,
+    );
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    // The failed row is left out.
+    assert_eq!(String::from_utf8_lossy(&o.stdout), "11 runs: e.png\n");
+    let png = std::fs::read(d.join("e.png")).unwrap();
+    assert_eq!(&png[..8], b"\x89PNG\r\n\x1a\n");
+    let be = |i: usize| u32::from_be_bytes(png[i..i + 4].try_into().unwrap());
+    assert_eq!((&png[12..16], be(16), be(20)), (&b"IHDR"[..], 900, 600));
+}
+
+#[test]
+fn sweep_plot_bad_input_is_one_error_line_and_exit_2() {
+    let dir = tempfile::tempdir().unwrap();
+    let d = dir.path();
+    std::fs::write(d.join("summary.csv"), SUMMARY).unwrap();
+    let failed_only: String = SUMMARY
+        .lines()
+        .enumerate()
+        .filter(|(i, l)| *i == 0 || l.contains(",failed,"))
+        .map(|(_, l)| format!("{l}\n"))
+        .collect();
+    std::fs::write(d.join("failed.csv"), failed_only).unwrap();
+    std::fs::write(
+        d.join("text.csv"),
+        SUMMARY.replace("0,0.5,1,0.001", "0,fast,1,0.001"),
+    )
+    .unwrap();
+    let cases: &[(&[&str], &str)] = &[
+        (
+            &["summary.csv", "--x", "s", "--y", "nope", "--out", "p.png"],
+            "`summary.csv`: no column `nope` (columns: index, s, seed, e, status, exit, error)",
+        ),
+        (
+            &["failed.csv", "--x", "s", "--y", "e", "--out", "p.png"],
+            "`failed.csv`: no row with status ok",
+        ),
+        (
+            &["summary.csv", "--x", "s", "--y", "e", "--out", "p.svg"],
+            "--out `p.svg`: the plot is a .png file",
+        ),
+        (
+            &[
+                "summary.csv",
+                "--x",
+                "s",
+                "--y",
+                "e",
+                "--out",
+                "summary.csv",
+            ],
+            "--out `summary.csv`: the plot is a .png file",
+        ),
+        (
+            &["text.csv", "--x", "s", "--y", "e", "--out", "p.png"],
+            "`text.csv`: line 2: `s` is not a number",
+        ),
+        (
+            &["missing.csv", "--x", "s", "--y", "e", "--out", "p.png"],
+            "`missing.csv`: cannot read the table",
+        ),
+    ];
+    for (args, want) in cases {
+        let o = mrsim(&[&["sweep", "plot"][..], args].concat(), d);
+        assert_eq!(o.status.code(), Some(2), "{args:?}");
+        let err = String::from_utf8_lossy(&o.stderr);
+        assert_eq!(err.lines().count(), 1, "one line: {err}");
+        assert!(
+            err.starts_with(&format!("mrsim: error: {want}")),
+            "{err}\nwanted: {want}"
+        );
+        assert!(!d.join("p.png").exists() && !d.join("p.svg").exists());
+    }
+    assert_eq!(
+        std::fs::read_to_string(d.join("summary.csv")).unwrap(),
+        SUMMARY
+    );
+}

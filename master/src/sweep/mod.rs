@@ -608,6 +608,72 @@ pub fn write_slurm(
     Ok(path)
 }
 
+/// `mrsim sweep plot SUMMARY.csv --x COLUMN --y COLUMN --out FILE.png`: metric `y` of the
+/// rows with status `ok` against parameter `x` (median, quartiles, extremes, every run).
+pub fn plot(summary: &Path, x: &str, y: &str, out: &Path) -> Result<usize, SweepError> {
+    let shown = summary.display();
+    if !out
+        .extension()
+        .is_some_and(|e| e.eq_ignore_ascii_case("png"))
+    {
+        return Err(bad(format!(
+            "--out `{}`: the plot is a .png file",
+            out.display()
+        )));
+    }
+    let mut reader = csv::Reader::from_path(summary)
+        .map_err(|e| bad(format!("`{shown}`: cannot read the table: {e}")))?;
+    let head = reader
+        .headers()
+        .map_err(|e| bad(format!("`{shown}`: {e}")))?
+        .clone();
+    let column = |name: &str| {
+        head.iter().position(|h| h == name).ok_or_else(|| {
+            bad(format!(
+                "`{shown}`: no column `{name}` (columns: {})",
+                head.iter().collect::<Vec<_>>().join(", ")
+            ))
+        })
+    };
+    let (xi, yi, si) = (column(x)?, column(y)?, column("status")?);
+    let mut groups: Vec<(f64, Vec<f64>)> = Vec::new();
+    let mut runs = 0;
+    for record in reader.records() {
+        let r = record.map_err(|e| bad(format!("`{shown}`: {e}")))?;
+        if r.get(si) != Some("ok") {
+            continue;
+        }
+        let line = r.position().map_or(0, |p| p.line());
+        let number = |j: usize, name: &str| {
+            r.get(j)
+                .and_then(|v| v.parse::<f64>().ok())
+                .ok_or_else(|| bad(format!("`{shown}`: line {line}: `{name}` is not a number")))
+        };
+        let (xv, yv) = (number(xi, x)?, number(yi, y)?);
+        // A metric over no samples is NaN: nothing to draw.
+        if !(xv.is_finite() && yv.is_finite()) {
+            continue;
+        }
+        runs += 1;
+        match groups.iter_mut().find(|(g, _)| *g == xv) {
+            Some((_, v)) => v.push(yv),
+            None => groups.push((xv, vec![yv])),
+        }
+    }
+    if groups.is_empty() {
+        return Err(bad(format!(
+            "`{shown}`: no row with status ok and finite `{x}` and `{y}`"
+        )));
+    }
+    groups.sort_by(|a, b| a.0.total_cmp(&b.0));
+    let title = format!("{y} against {x} ({runs} runs)");
+    crate::plot::plot_spread(out, &title, x, y, &groups).map_err(|e| SweepError {
+        code: 1,
+        message: e.to_string(),
+    })?;
+    Ok(runs)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
