@@ -11,6 +11,7 @@ mod python;
 mod setup;
 mod slurm;
 mod ssp;
+mod sweep_demo;
 mod test;
 mod util;
 
@@ -129,6 +130,7 @@ fn dispatch(args: &[String]) -> Result<()> {
         "demo" => demo::run(&Ctx::new()?),
         "bench" => bench::run(&Ctx::new()?, args.get(1).is_some()),
         "slurm-test" => slurm::run(&Ctx::new()?),
+        "sweep-demo" => sweep_demo::run(&Ctx::new()?),
         other => anyhow::bail!(SetupError(format!("unknown task `{other}`\n\n{USAGE}"))),
     }
 }

@@ -173,7 +173,8 @@ fn slurm_conf(dir: &Path, host: &str, ports: (u16, u16), cpus: usize, mem: u64) 
 }
 
 /// The sweep both runs use: robotenis 1 s, 2 ball speeds x 4 camera noise seeds, the tracking
-/// error's RMS and maximum after 0.5 s and the ball's final height.
+/// error's RMS and maximum after 0.5 s and the ball's final x (its height is constant on the
+/// circle, so x is the column that differs between speeds).
 fn plan(system: &Path) -> String {
     format!(
         "# The plan of cargo xtask test's slurm phase.\n\
@@ -184,7 +185,7 @@ fn plan(system: &Path) -> String {
          [[parameter]]\nname = \"camera.seed\"\nrange = {{ from = 1, to = 4 }}\n\
          [[metric]]\nname = \"rms_e\"\nkind = \"rms\"\nsignal = \"tracking_error\"\nafter = 0.5\n\
          [[metric]]\nname = \"max_e\"\nkind = \"max\"\nsignal = \"tracking_error\"\nafter = 0.5\n\
-         [[metric]]\nname = \"ball_z\"\nkind = \"final\"\nsignal = \"ball.p[3]\"\n",
+         [[metric]]\nname = \"ball_x\"\nkind = \"final\"\nsignal = \"ball.p[1]\"\n",
         system.display()
     )
 }
