@@ -36,7 +36,9 @@ tasks:
              under qemu-aarch64)
   platforms  fmus, then the platform tests alone
   demo       build everything (release) and run the demo
-  bench      [--quick] time mrsim against FMPy and libcosim (release); target/bench/results.json
+  bench      [--quick] [--sweep] time mrsim against FMPy and libcosim (release), and
+             `mrsim sweep run` at --jobs 1 and 2; target/bench/results.json. --sweep: only
+             the sweep part (target/bench/sweep.md)
   slurm-test the `slurm` phase of `test` alone: a single-node Slurm (slurm-wlm and munge,
              installed when missing) runs a sweep as a job array; its table must equal the
              local run's (docs/sweeps.md)
@@ -101,10 +103,8 @@ fn project_root() -> PathBuf {
 
 fn dispatch(args: &[String]) -> Result<()> {
     let task = args.first().map(String::as_str).unwrap_or("help");
-    if let Some(extra) = args
-        .get(1)
-        .filter(|a| !(task == "bench" && *a == "--quick"))
-    {
+    let bench_flag = |a: &&String| task == "bench" && (*a == "--quick" || *a == "--sweep");
+    if let Some(extra) = args[args.len().min(1)..].iter().find(|a| !bench_flag(a)) {
         anyhow::bail!(SetupError(format!(
             "unexpected argument `{extra}`\n\n{USAGE}"
         )));
@@ -128,7 +128,11 @@ fn dispatch(args: &[String]) -> Result<()> {
             platforms::run(&ctx, &setup::venv(&ctx)?)
         }
         "demo" => demo::run(&Ctx::new()?),
-        "bench" => bench::run(&Ctx::new()?, args.get(1).is_some()),
+        "bench" => bench::run(
+            &Ctx::new()?,
+            args.iter().any(|a| a == "--quick"),
+            args.iter().any(|a| a == "--sweep"),
+        ),
         "slurm-test" => slurm::run(&Ctx::new()?),
         "sweep-demo" => sweep_demo::run(&Ctx::new()?),
         other => anyhow::bail!(SetupError(format!("unknown task `{other}`\n\n{USAGE}"))),

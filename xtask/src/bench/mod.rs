@@ -1,7 +1,9 @@
-//! `cargo xtask bench [--quick]`: release builds, generated first_order and summing_lag systems,
-//! mrsim against FMPy and libcosim, robotenis against the monolithic loop, and load/step scaling
-//! (a first_order chain and a summing_lag DAG with up to ten inputs per component). Prints a
-//! markdown table and writes target/bench/results.json (and results.md).
+//! `cargo xtask bench [--quick] [--sweep]`: release builds, generated first_order and summing_lag
+//! systems, mrsim against FMPy and libcosim, robotenis against the monolithic loop, load/step
+//! scaling (a first_order chain and a summing_lag DAG with up to ten inputs per component) and
+//! `mrsim sweep run` at --jobs 1 and 2. Prints a markdown table and writes
+//! target/bench/results.json (and results.md). `--sweep` runs the sweep part alone and writes
+//! target/bench/sweep.md.
 //!
 //! Every timing is the median of several runs made in this one invocation, side by side, so
 //! the ratios hold even on a busy machine; absolute times do not. A peer that cannot run
@@ -11,6 +13,7 @@
 //! - `peers`: running one peer (mrsim in-process or as a process, peers.py) and reading the
 //!   JSON line it prints.
 //! - `cases`: what is measured: parts (a), (b, c) and (d).
+//! - `sweep`: part (e), variants per second of `mrsim sweep run`.
 //! - `results`: the measured data and target/bench/results.json.
 //! - `report`: the markdown table and the targets.
 
@@ -18,6 +21,7 @@ mod cases;
 mod peers;
 mod report;
 mod results;
+mod sweep;
 mod systems;
 
 use std::fs;
@@ -68,8 +72,11 @@ struct Tools {
     dir: PathBuf,
 }
 
-pub fn run(ctx: &Ctx, quick: bool) -> Result<()> {
+pub fn run(ctx: &Ctx, quick: bool, sweep_only: bool) -> Result<()> {
     let started = Instant::now();
+    if sweep_only {
+        return sweep_alone(ctx, quick);
+    }
     setup::check()?;
     // Another FMU failing to package must not stop the first_order benchmarks; robotenis.ssp
     // may then be stale, so part (b) is skipped.
@@ -130,11 +137,19 @@ pub fn run(ctx: &Ctx, quick: bool) -> Result<()> {
         bail!("{} is missing after `cargo xtask fmus`", ctx.show(&lag));
     }
     let scaling = cases::part_d(ctx, &tools, &fmu, &lag, scale_stop_s, reps)?;
+    let rb_file = ctx.fmu_dir().join("robotenis.ssp");
+    let rb = match &packaged {
+        Ok(()) if rb_file.is_file() => Ok(rb_file.as_path()),
+        Ok(()) => Err("robotenis.ssp missing".to_string()),
+        Err(e) => Err(format!(
+            "packaging the FMUs failed: {}",
+            e.lines().last().unwrap_or("")
+        )),
+    };
+    let sweep = sweep::part_e(ctx, &tools.mrsim, &tools.dir, &fmu, rb, stop_s, reps)?;
     let results = Results {
         machine: machine(),
-        date: probe(Command::new("date").args(["-u", "+%Y-%m-%d %H:%M UTC"]))
-            .map(|s| s.trim().to_string())
-            .unwrap_or_else(|| "unknown date".into()),
+        date: date(),
         quick,
         stop_s,
         reps,
@@ -142,6 +157,7 @@ pub fn run(ctx: &Ctx, quick: bool) -> Result<()> {
         robotenis,
         scale_stop_s,
         scaling,
+        sweep: Some(sweep),
     };
     let md = report::table(&results);
     println!("{md}");
@@ -157,6 +173,57 @@ pub fn run(ctx: &Ctx, quick: bool) -> Result<()> {
         started.elapsed().as_secs_f64()
     );
     Ok(())
+}
+
+/// `cargo xtask bench --sweep`: part (e) alone, on this machine's FMUs (target/fmus when
+/// packaged, else the tests' native ones), printed and written to target/bench/sweep.md.
+fn sweep_alone(ctx: &Ctx, quick: bool) -> Result<()> {
+    exec(
+        Command::new(&ctx.cargo)
+            .args(["build", "--release", "-p", "mrsim", "--bin", "mrsim"])
+            .current_dir(&ctx.root),
+    )
+    .context("building mrsim (release) failed")?;
+    let mrsim = ctx.target().join("release").join("mrsim");
+    let packaged = |name: &str| {
+        let shipped = ctx.fmu_dir().join(name);
+        if shipped.is_file() {
+            return Ok(shipped);
+        }
+        fmu_packaging::testing::folder()
+            .map(|d| d.join(name))
+            .map_err(|e| format!("{name}: {e}"))
+    };
+    let fmu = packaged("first_order.fmu").map_err(anyhow::Error::msg)?;
+    let rb = packaged("robotenis.ssp");
+    let dir = ctx.target().join("bench");
+    let (stop_s, reps) = if quick { (1.0, 3) } else { (10.0, 5) };
+    let part = sweep::part_e(
+        ctx,
+        &mrsim,
+        &dir,
+        &fmu,
+        rb.as_deref().map_err(Clone::clone),
+        stop_s,
+        reps,
+    )?;
+    let md = format!(
+        "Benchmarks, sweep part ({}; {}).\n\n{}",
+        date(),
+        machine(),
+        sweep::table(&part, reps)
+    );
+    println!("{md}");
+    let md_path = dir.join("sweep.md");
+    fs::write(&md_path, &md).with_context(|| format!("cannot write {}", ctx.show(&md_path)))?;
+    eprintln!("bench: wrote {}", ctx.show(&md_path));
+    Ok(())
+}
+
+fn date() -> String {
+    probe(Command::new("date").args(["-u", "+%Y-%m-%d %H:%M UTC"]))
+        .map(|s| s.trim().to_string())
+        .unwrap_or_else(|| "unknown date".into())
 }
 
 /// .venv/bin/python, else $BENCH_PYTHON, else why not.

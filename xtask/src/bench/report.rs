@@ -22,7 +22,7 @@ fn na(o: &Outcome) -> String {
     }
 }
 
-/// The markdown report: parts (a), (b)+(c), (d) and the targets. Pure, for the test.
+/// The markdown report: parts (a), (b)+(c), (d), the targets, then (e). Pure, for the test.
 pub fn table(r: &Results) -> String {
     let mut s = String::new();
     let _ = writeln!(
@@ -130,6 +130,9 @@ pub fn table(r: &Results) -> String {
     let _ = writeln!(s, "\nTargets:\n");
     for (what, verdict) in targets(r) {
         let _ = writeln!(s, "- {what}: {verdict}");
+    }
+    if let Some(sweep) = &r.sweep {
+        let _ = write!(s, "\n{}", super::sweep::table(sweep, r.reps));
     }
     s
 }
@@ -244,6 +247,7 @@ mod tests {
             }
         }
         assert!(md.contains("n/a: robotenis.ssp missing"));
+        assert!(md.contains("| system | variants | --jobs | wall [s] | variants/s |"));
         assert!(md.contains("| chain of 2 | none | FMPy FMU2Slave loop | 4.00 | 2.000 | 4.00 |"));
         assert_eq!(targets(&fake()).len(), 4);
     }

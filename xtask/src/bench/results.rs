@@ -5,6 +5,7 @@ use serde::Serialize;
 
 use super::PEERS;
 use super::report::targets;
+use super::sweep::{self, SweepPart};
 
 /// The measured times of one cell, or why there are none.
 #[derive(Debug, Clone, PartialEq)]
@@ -80,6 +81,8 @@ pub struct Results {
     pub robotenis: Robotenis,
     pub scale_stop_s: f64,
     pub scaling: Vec<ScaleRow>,
+    /// Part (e).
+    pub sweep: Option<SweepPart>,
 }
 
 impl Results {
@@ -109,6 +112,7 @@ struct Document<'a> {
     robotenis: RobotenisJson<'a>,
     scale_stop_s: f64,
     scaling: Vec<ScaleJson<'a>>,
+    sweep: Option<serde_json::Value>,
     targets: Vec<TargetJson>,
 }
 
@@ -229,6 +233,7 @@ pub fn json(r: &Results) -> Result<String> {
                 run: (&d.run).into(),
             })
             .collect(),
+        sweep: r.sweep.as_ref().map(sweep::json),
         targets: targets(r)
             .into_iter()
             .map(|(target, verdict)| TargetJson { target, verdict })
@@ -300,6 +305,7 @@ pub fn fake() -> Results {
         },
         scale_stop_s: 1.0,
         scaling,
+        sweep: Some(sweep::fake()),
     }
 }
 
@@ -331,9 +337,11 @@ mod tests {
                 "scaling",
                 "schema",
                 "stop_s",
+                "sweep",
                 "targets"
             ]
         );
+        assert_eq!(j["sweep"]["rows"].as_array().unwrap().len(), 4);
         assert_eq!(j["schema"], 1);
         assert_eq!(j["quick"], true);
         assert_eq!(j["machine"], "test CPU");
