@@ -247,7 +247,7 @@ mod tests {
             }
         }
         assert!(md.contains("n/a: robotenis.ssp missing"));
-        assert!(md.contains("| system | variants | --jobs | wall [s] | variants/s |"));
+        assert!(md.contains("| system | variants | --jobs | wall [s] | CPU [s] | CPU / wall |"));
         assert!(md.contains("| chain of 2 | none | FMPy FMU2Slave loop | 4.00 | 2.000 | 4.00 |"));
         assert_eq!(targets(&fake()).len(), 4);
     }

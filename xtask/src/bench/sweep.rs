@@ -36,6 +36,8 @@ pub struct SweepRow {
     pub jobs: usize,
     /// Wall time of each whole sweep, s.
     pub wall: Outcome,
+    /// CPU time (user + system) of each sweep's processes, s; empty when unknown.
+    pub cpu_s: Vec<f64>,
 }
 
 impl SweepRow {
@@ -108,8 +110,22 @@ fn robotenis_plan(system: &Path) -> String {
     )
 }
 
-/// `mrsim sweep run PLAN --jobs N --out OUT`, its wall time; a failed variant is an error.
-fn time_sweep(mrsim: &Path, plan: &Path, jobs: usize, out: &Path) -> Result<f64> {
+/// CPU seconds of this process's reaped descendants (/proc/self/stat cutime + cstime): a
+/// process's time is added to its parent's when it is waited for, so this includes every
+/// variant's process. None off Linux.
+fn children_cpu_s() -> Option<f64> {
+    let stat = fs::read_to_string("/proc/self/stat").ok()?;
+    // Fields after the `(comm)`, which may hold spaces: state is field 3, cutime 16, cstime 17.
+    let rest = &stat[stat.rfind(')')? + 2..];
+    let f: Vec<&str> = rest.split_whitespace().collect();
+    let ticks: f64 = f.get(13)?.parse::<f64>().ok()? + f.get(14)?.parse::<f64>().ok()?;
+    // USER_HZ is 100 on every Linux ABI.
+    Some(ticks / 100.0)
+}
+
+/// `mrsim sweep run PLAN --jobs N --out OUT`: its wall time and CPU time (user + system of it
+/// and the variants' processes); a failed variant is an error.
+fn time_sweep(mrsim: &Path, plan: &Path, jobs: usize, out: &Path) -> Result<(f64, Option<f64>)> {
     let mut cmd = Command::new(mrsim);
     cmd.args(["sweep", "run"])
         .arg(plan)
@@ -117,7 +133,7 @@ fn time_sweep(mrsim: &Path, plan: &Path, jobs: usize, out: &Path) -> Result<f64>
         .arg(out);
     let line = shown(&cmd);
     eprintln!("$ {line}");
-    let t0 = Instant::now();
+    let (t0, cpu0) = (Instant::now(), children_cpu_s());
     let o = cmd
         .stdin(Stdio::null())
         .stdout(Stdio::null())
@@ -125,11 +141,12 @@ fn time_sweep(mrsim: &Path, plan: &Path, jobs: usize, out: &Path) -> Result<f64>
         .output()
         .with_context(|| format!("cannot start `{line}`"))?;
     let wall = t0.elapsed().as_secs_f64();
+    let cpu = cpu0.zip(children_cpu_s()).map(|(a, b)| b - a);
     if !o.status.success() {
         let err = String::from_utf8_lossy(&o.stderr);
         bail!("`{line}` failed ({}): {}", o.status, err.trim());
     }
-    Ok(wall)
+    Ok((wall, cpu))
 }
 
 /// Part (e). `robotenis`: the packaged system, or why there is none (its rows are n/a).
@@ -174,16 +191,19 @@ pub fn part_e(
                         variants,
                         jobs,
                         wall: Outcome::NotAvailable(why.clone()),
+                        cpu_s: Vec::new(),
                     });
                 }
                 continue;
             }
         };
-        let mut walls = vec![Vec::new(); JOBS.len()];
+        let (mut walls, mut cpus) = (vec![Vec::new(); JOBS.len()], vec![Vec::new(); JOBS.len()]);
         for _ in 0..reps {
             for (j, jobs) in JOBS.iter().enumerate() {
                 let out = dir.join(format!("out{k}-jobs{jobs}"));
-                walls[j].push(time_sweep(mrsim, &plan, *jobs, &out)?);
+                let (wall, cpu) = time_sweep(mrsim, &plan, *jobs, &out)?;
+                walls[j].push(wall);
+                cpus[j].extend(cpu);
             }
         }
         // Both --jobs values must compute the same table, or the speedup compares unlike runs.
@@ -191,7 +211,7 @@ pub fn part_e(
         if table(1)? != table(2)? {
             bail!("{system}: --jobs 1 and --jobs 2 wrote different tables");
         }
-        for (jobs, runs_s) in JOBS.into_iter().zip(walls) {
+        for ((jobs, runs_s), cpu_s) in JOBS.into_iter().zip(walls).zip(cpus) {
             rows.push(SweepRow {
                 system: system.clone(),
                 variants,
@@ -200,6 +220,7 @@ pub fn part_e(
                     runs_s,
                     note: "wall time of `mrsim sweep run`".into(),
                 },
+                cpu_s,
             });
         }
     }
@@ -217,9 +238,10 @@ pub fn table(p: &SweepPart, reps: usize) -> String {
     let _ = writeln!(
         s,
         "(e) `mrsim sweep run` on this machine: each variant in its own process (load, run, \
-         metrics); wall time of the whole sweep, median of {reps}\n\n\
-         | system | variants | --jobs | wall [s] | variants/s | speedup over --jobs 1 |\n\
-         |---|---:|---:|---:|---:|---:|"
+         metrics); wall time of the whole sweep and CPU time of its processes (user + system), \
+         median of {reps}; CPU / wall below --jobs means the processes waited for a core\n\n\
+         | system | variants | --jobs | wall [s] | CPU [s] | CPU / wall | variants/s | speedup over --jobs 1 |\n\
+         |---|---:|---:|---:|---:|---:|---:|---:|"
     );
     for r in &p.rows {
         let (wall, vps) = match (r.wall.median(), &r.wall) {
@@ -229,6 +251,11 @@ pub fn table(p: &SweepPart, reps: usize) -> String {
             }
             (None, _) => ("-".into(), "-".into()),
         };
+        let cpu = median(&r.cpu_s);
+        let busy = cpu
+            .zip(r.wall.median())
+            .map_or("-".into(), |(c, w)| format!("{:.2}", c / w));
+        let cpu = cpu.map_or("-".into(), |c| format!("{c:.2}"));
         let speedup = match r.jobs {
             1 => "1.00".to_string(),
             _ => p
@@ -237,7 +264,7 @@ pub fn table(p: &SweepPart, reps: usize) -> String {
         };
         let _ = writeln!(
             s,
-            "| {} | {} | {} | {wall} | {vps} | {speedup} |",
+            "| {} | {} | {} | {wall} | {cpu} | {busy} | {vps} | {speedup} |",
             r.system, r.variants, r.jobs
         );
     }
@@ -279,6 +306,8 @@ pub fn json(p: &SweepPart) -> serde_json::Value {
                 "jobs": r.jobs,
                 "wall_runs_s": runs,
                 "wall_median_s": median(&runs),
+                "cpu_runs_s": r.cpu_s,
+                "cpu_median_s": median(&r.cpu_s),
                 "variants_per_s": r.variants_per_s(),
                 "speedup": if r.jobs == 1 { Some(1.0) } else { p.speedup(&r.system) },
                 "not_available": match &r.wall {
@@ -306,6 +335,7 @@ pub fn fake() -> SweepPart {
             runs_s: vec![t * 1.1, t, t * 0.9],
             note: String::new(),
         },
+        cpu_s: vec![0.8 * t],
     };
     SweepPart {
         rows: vec![
@@ -314,6 +344,7 @@ pub fn fake() -> SweepPart {
             row("robotenis", 1, 2.0),
             SweepRow {
                 wall: Outcome::NotAvailable("no robotenis.ssp".into()),
+                cpu_s: Vec::new(),
                 ..row("robotenis", 2, 0.0)
             },
         ],
@@ -334,15 +365,13 @@ mod tests {
         assert_eq!(p.speedup("chain"), Some(2.0));
         assert_eq!(p.speedup("robotenis"), None);
         let md = table(&p, 3);
-        assert!(
-            md.contains("| chain | 32 | 1 | 1.000 | 32.0 | 1.00 |"),
-            "{md}"
-        );
-        assert!(
-            md.contains("| chain | 32 | 2 | 0.500 | 64.0 | 2.00 |"),
-            "{md}"
-        );
-        assert!(md.contains("| robotenis | 32 | 2 | n/a: no robotenis.ssp | - | - |"));
+        for row in [
+            "| chain | 32 | 1 | 1.000 | 0.80 | 0.80 | 32.0 | 1.00 |",
+            "| chain | 32 | 2 | 0.500 | 0.40 | 0.80 | 64.0 | 2.00 |",
+            "| robotenis | 32 | 2 | n/a: no robotenis.ssp | - | - | - | - |",
+        ] {
+            assert!(md.contains(row), "{row}\n{md}");
+        }
         assert!(md.contains("before: 0.50 0.40 0.30, after: 1.50 0.60 0.35 (2 cores)"));
         assert!(
             md.contains(">= 1.6: chain: met (2.00); robotenis: n/a"),
@@ -352,5 +381,9 @@ mod tests {
         assert_eq!(j["rows"][1]["speedup"], 2.0);
         assert_eq!(j["rows"][3]["not_available"], "no robotenis.ssp");
         assert!(j["rows"][3]["variants_per_s"].is_null());
+        assert_eq!(j["rows"][0]["cpu_median_s"], 0.8);
+        if cfg!(target_os = "linux") {
+            assert!(children_cpu_s().is_some_and(|c| c >= 0.0));
+        }
     }
 }
