@@ -287,6 +287,7 @@ fn bad_plans_fail_before_running_with_one_line_and_exit_2() {
         for args in [
             &["sweep", "run", "plan.toml", "--jobs", "2", "--out", "out"][..],
             &["sweep", "validate", "plan.toml"][..],
+            &["sweep", "plan", "plan.toml", "--slurm", "--out", "out"][..],
         ] {
             let o = mrsim(args, d);
             assert_eq!(o.status.code(), Some(2), "{to}: {args:?}");
