@@ -11,7 +11,7 @@
 //!
 //! Rows are buffered and written one row group at a time ([`group_rows`]: about 32 MiB of
 //! values), so memory is one row group plus the footer's metadata, which grows with the
-//! number of row groups (measured: docs/benchmarks.md part (e)); larger groups mean fewer. `finish` (every exit path, and drop)
+//! number of row groups (measured: docs/benchmarks.md part (f)); larger groups mean fewer. `finish` (every exit path, and drop)
 //! writes the buffered rows and the footer. When a write fails (a full disk), the file is cut
 //! back to the last complete row group and given a footer for those groups: it stays a valid
 //! Parquet file of every row up to the failed group.
@@ -36,7 +36,7 @@ use crate::recorder::{MemoryRecorder, RecordError, Recorder, Signal};
 use crate::system::{System, VarType};
 
 /// Bytes of buffered values per row group, about. With 8 MiB, a 1 h robotenis run peaked at
-/// 94 MB (the writer's per-row-group metadata); with 32 MiB at 59 MB, 42 MB for 1 min.
+/// 94 MB (the writer's per-row-group metadata); with 32 MiB at 57 MB, 41 MB for 1 min.
 const GROUP_BYTES: usize = 32 << 20;
 
 /// Rows per row group for `columns` value columns: about [`GROUP_BYTES`] of values, at least

@@ -9,7 +9,9 @@ mod fmus;
 mod platforms;
 mod python;
 mod setup;
+mod slurm;
 mod ssp;
+mod sweep_demo;
 mod test;
 mod util;
 
@@ -27,15 +29,23 @@ tasks:
   fmus       check the set-up, build every FMU crate for linux64, win64 and aarch64-linux
              (profile fmu, in target/cross), package target/fmus/<name>.fmu and
              target/fmus/<system>.ssp for each fmus/systems/*.ssd
-  test       fmus, then `cargo test --workspace`, then the Python package's wheel (maturin,
+  test       fmus, then `cargo test --workspace`, then a sweep as a Slurm job array
+             (slurm-test), then the Python package's wheel (maturin,
              installed into .venv) and the Python interop tests (pytest in .venv), then the
              platform tests (binary checks, win64 under wine64, aarch64-linux
              under qemu-aarch64)
   platforms  fmus, then the platform tests alone
   demo       build everything (release) and run the demo
-  bench      [--quick] time mrsim against FMPy and libcosim (release); target/bench/results.json
-             [--recording] only part (e), the cost of recording (CSV, Parquet), on the
-             FMUs already packaged; target/bench/recording.md
+  bench      [--quick] [--sweep] [--recording] time mrsim against FMPy and libcosim
+             (release), the cost of recording, and `mrsim sweep run` at --jobs 1 and 2;
+             target/bench/results.json. --recording: only part (f), CSV and Parquet, on the
+             FMUs already packaged (target/bench/recording.md); --sweep: only part (e), the
+             sweep (target/bench/sweep.md)
+  slurm-test the `slurm` phase of `test` alone: a single-node Slurm (slurm-wlm and munge,
+             installed when missing) runs a sweep as a job array; its table must equal the
+             local run's (docs/sweeps.md)
+  sweep-demo robotenis Monte Carlo (4 ball speeds x 16 camera noise seeds, 3 s each):
+             target/sweep-demo/summary.csv and a plot of tracking error against speed
   help       print this message
 
 exit codes: 0 done, 1 a step failed, 2 the machine lacks something (the message says what)";
@@ -95,10 +105,10 @@ fn project_root() -> PathBuf {
 
 fn dispatch(args: &[String]) -> Result<()> {
     let task = args.first().map(String::as_str).unwrap_or("help");
-    if let Some(extra) = args
-        .get(1)
-        .filter(|a| !(task == "bench" && (*a == "--quick" || *a == "--recording")))
-    {
+    let bench_flag = |a: &&String| {
+        task == "bench" && ["--quick", "--sweep", "--recording"].contains(&a.as_str())
+    };
+    if let Some(extra) = args[args.len().min(1)..].iter().find(|a| !bench_flag(a)) {
         anyhow::bail!(SetupError(format!(
             "unexpected argument `{extra}`\n\n{USAGE}"
         )));
@@ -122,10 +132,14 @@ fn dispatch(args: &[String]) -> Result<()> {
             platforms::run(&ctx, &setup::venv(&ctx)?)
         }
         "demo" => demo::run(&Ctx::new()?),
-        "bench" if args.get(1).is_some_and(|a| a == "--recording") => {
-            bench::run_recording(&Ctx::new()?)
-        }
-        "bench" => bench::run(&Ctx::new()?, args.get(1).is_some()),
+        "bench" if args.iter().any(|a| a == "--recording") => bench::run_recording(&Ctx::new()?),
+        "bench" => bench::run(
+            &Ctx::new()?,
+            args.iter().any(|a| a == "--quick"),
+            args.iter().any(|a| a == "--sweep"),
+        ),
+        "slurm-test" => slurm::run(&Ctx::new()?),
+        "sweep-demo" => sweep_demo::run(&Ctx::new()?),
         other => anyhow::bail!(SetupError(format!("unknown task `{other}`\n\n{USAGE}"))),
     }
 }

@@ -1,4 +1,4 @@
-//! Part (e), issue 19: the cost of recording. Whole `mrsim run` processes on the 2-FMU
+//! Part (f), issue 19: the cost of recording. Whole `mrsim run` processes on the 2-FMU
 //! first_order chain, 100 s at 0.5 ms: one row against every output at every step (200,001
 //! rows of time and two outputs) to CSV and to Parquet, interleaved per repetition so every
 //! variant sees the same load; and the peak RSS of robotenis recording every output to
@@ -22,8 +22,8 @@ const STOP_S: f64 = 100.0;
 pub const TARGET_US_PER_ROW: f64 = 0.3;
 pub const TARGET_CSV_RATIO: f64 = 3.0;
 
-/// Part (e)'s markdown: the table, its two targets, and the Parquet peak RSS.
-pub fn part_e(ctx: &Ctx, tools: &Tools, fmu: &Path, reps: usize, quick: bool) -> Result<String> {
+/// Part (f)'s markdown: the table, its two targets, and the Parquet peak RSS.
+pub fn part_f(ctx: &Ctx, tools: &Tools, fmu: &Path, reps: usize, quick: bool) -> Result<String> {
     let ssd_path = tools.dir.join("chain2-recording.ssd");
     write_ssd(
         ctx,
@@ -90,7 +90,7 @@ pub fn part_e(ctx: &Ctx, tools: &Tools, fmu: &Path, reps: usize, quick: bool) ->
     let mut s = String::new();
     let _ = writeln!(
         s,
-        "\n(e) recording cost: `mrsim run` on the 2-FMU first_order chain, {STOP_S} s at 0.5 ms \
+        "\n(f) recording cost: `mrsim run` on the 2-FMU first_order chain, {STOP_S} s at 0.5 ms \
          ({rows} rows of time and 2 outputs), whole process, median of {reps}\n\n\
          | recording | time [ms] | added per row [us] | ratio to one row | file [MB] |\n\
          |---|---:|---:|---:|---:|"
@@ -125,7 +125,7 @@ pub fn part_e(ctx: &Ctx, tools: &Tools, fmu: &Path, reps: usize, quick: bool) ->
             ));
         }
     }
-    let _ = writeln!(s, "\nTargets (e):\n\n{}", verdicts.join("\n"));
+    let _ = writeln!(s, "\nTargets (f):\n\n{}", verdicts.join("\n"));
 
     // Peak RSS: robotenis, every output to Parquet at 0.5 ms, a short and a long run.
     let robotenis = ctx.fmu_dir().join("robotenis.ssp");
