@@ -253,6 +253,10 @@ fn fmu_crates_have_no_unsafe_and_no_extern_c() {
 /// An FMU crate is its variable table and calls into `models` (style.md): its lib.rs stays
 /// at most this long; a longer one has model logic that belongs in `models` or fmu-kit.
 const FMU_LIB_MAX_LINES: usize = 250;
+/// A composite FMU (fmus/robot_controller: five FMUs' models as two model partitions) has no
+/// model logic either, but its table re-exports every output of the five and its wiring names
+/// each connection of their chain.
+const COMPOSITE_MAX_LINES: usize = 360;
 
 #[test]
 fn fmu_crates_are_thin_adapters() {
@@ -265,15 +269,25 @@ fn fmu_crates_are_thin_adapters() {
         .collect();
     assert!(!crates.is_empty(), "no FMU crate found");
     for p in crates {
-        let lib = p.dir().join("src/lib.rs");
-        let lines = std::fs::read_to_string(&lib)
-            .expect("read lib.rs")
-            .lines()
-            .count();
-        if lines > FMU_LIB_MAX_LINES {
+        // An FMU crate whose model other FMUs compile in keeps the adapter in src/model.rs
+        // (its lib.rs is the export line); a composite compiles such models in.
+        let model = p.dir().join("src/model.rs");
+        let lib = if model.is_file() {
+            model
+        } else {
+            p.dir().join("src/lib.rs")
+        };
+        let text = std::fs::read_to_string(&lib).expect("read lib.rs");
+        let lines = text.lines().count();
+        let max = if text.contains("#[path = \"../../") {
+            COMPOSITE_MAX_LINES
+        } else {
+            FMU_LIB_MAX_LINES
+        };
+        if lines > max {
             let _ = writeln!(
                 broken,
-                "{}: {lines} lines (at most {FMU_LIB_MAX_LINES}): move model logic to models, \
+                "{}: {lines} lines (at most {max}): move model logic to models, \
                  FMI plumbing to fmu-kit",
                 lib.display()
             );
