@@ -231,8 +231,9 @@ fn every_fmi3_function_survives_abuse_and_logs_why() {
                 .unwrap()
                 .last()
                 .unwrap()
-                .contains("Co-Simulation only")
+                .contains("does not support Model Exchange")
         );
+        // Scheduled Execution needs a clock (a model partition); delta_robot is continuous.
         let se = (a.fmi3InstantiateScheduledExecution)(
             c"x".as_ptr(),
             token.as_ptr(),
@@ -246,6 +247,7 @@ fn every_fmi3_function_survives_abuse_and_logs_why() {
             None,
         );
         assert!(se.is_null());
+        assert!(log.lock().unwrap().last().unwrap().contains("no clocks"));
         // Bad token, empty name: NULL with a line; a NULL logger is allowed.
         let inst = |name: &CStr, tok: &CStr, event: bool| {
             (a.fmi3InstantiateCoSimulation)(

@@ -258,6 +258,12 @@ pub unsafe fn instantiate<M: Model>(
                 sys::fmi2Type_fmi2CoSimulation
             ));
         }
+        if M::INFO.is_scheduled() {
+            return fail(
+                "this FMU has model partitions: FMI 3.0 Scheduled Execution only (fmi3InstantiateScheduledExecution)"
+                    .to_owned(),
+            );
+        }
         let ours = match crate::xml::guid(model_identifier, &M::INFO, M::VARIABLES) {
             Ok(g) => g,
             Err(e) => return fail(format!("invalid variable table: {e}")),

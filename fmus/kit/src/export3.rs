@@ -7,7 +7,7 @@ use crate::export::{
     catch_silently, check_count, guarded, in_slice, instance, null_args, out_slice,
     silence_panic_output, tag_of, with,
 };
-use crate::instance::{Boolean3, Instance, Integer, OK, Real, Scalar, Status};
+use crate::instance::{Boolean3, Callbacks, Instance, Integer, OK, Real, Scalar, Se, Status};
 use crate::log::{self, Level, Logger, Sink};
 use crate::model::Model;
 use crate::state::Call3;
@@ -36,7 +36,78 @@ pub unsafe fn instantiate_cs<M: Model>(
     env: s3::fmi3InstanceEnvironment,
     log_message: s3::fmi3LogMessageCallback,
 ) -> s3::fmi3Instance {
+    // SAFETY: forwarded under the same contract.
+    unsafe {
+        instantiate3::<M>(
+            model_identifier,
+            instance_name,
+            token,
+            logging_on,
+            env,
+            log_message,
+            Kind::Cs { event_mode_used },
+        )
+    }
+}
+
+/// fmi3InstantiateScheduledExecution (FMI 3.0 §5.2.1): the token as for Co-Simulation; the
+/// model must have clocks (partitions, or the clock of a periodic model). The three callbacks
+/// are kept in the instance; NULL lock/unlock callbacks are allowed (nothing is locked).
+///
+/// # Safety
+/// Pointer arguments are null or valid as the FMI 3.0 standard requires.
+#[allow(clippy::too_many_arguments)]
+pub unsafe fn instantiate_se<M: Model>(
+    model_identifier: &str,
+    instance_name: s3::fmi3String,
+    token: s3::fmi3String,
+    logging_on: bool,
+    env: s3::fmi3InstanceEnvironment,
+    log_message: s3::fmi3LogMessageCallback,
+    clock_update: s3::fmi3ClockUpdateCallback,
+    lock: s3::fmi3LockPreemptionCallback,
+    unlock: s3::fmi3UnlockPreemptionCallback,
+) -> s3::fmi3Instance {
+    let callbacks = Callbacks {
+        clock_update,
+        lock,
+        unlock,
+    };
+    // SAFETY: forwarded under the same contract.
+    unsafe {
+        instantiate3::<M>(
+            model_identifier,
+            instance_name,
+            token,
+            logging_on,
+            env,
+            log_message,
+            Kind::Se(callbacks),
+        )
+    }
+}
+
+/// Which interface an FMI 3.0 instance is for.
+enum Kind {
+    Cs { event_mode_used: bool },
+    Se(Callbacks),
+}
+
+#[allow(clippy::too_many_arguments)]
+unsafe fn instantiate3<M: Model>(
+    model_identifier: &str,
+    instance_name: s3::fmi3String,
+    token: s3::fmi3String,
+    logging_on: bool,
+    env: s3::fmi3InstanceEnvironment,
+    log_message: s3::fmi3LogMessageCallback,
+    kind: Kind,
+) -> s3::fmi3Instance {
     silence_panic_output();
+    let func = match kind {
+        Kind::Cs { .. } => "fmi3InstantiateCoSimulation",
+        Kind::Se(_) => "fmi3InstantiateScheduledExecution",
+    };
     let result = catch_silently(|| {
         let sink = log_message.map_or(Sink::Nowhere, Sink::Fmi3);
         let name: CString = if instance_name.is_null() {
@@ -47,12 +118,7 @@ pub unsafe fn instantiate_cs<M: Model>(
         };
         let fail = |msg: String| {
             if let Sink::Fmi3(callback) = sink {
-                log::send3(
-                    callback,
-                    env,
-                    Level::Error,
-                    &format!("fmi3InstantiateCoSimulation: {msg}"),
-                );
+                log::send3(callback, env, Level::Error, &format!("{func}: {msg}"));
             }
             std::ptr::null_mut()
         };
@@ -75,25 +141,67 @@ pub unsafe fn instantiate_cs<M: Model>(
             ));
         }
         let periodic = matches!(M::INFO.rate, crate::Rate::Periodic(_));
-        if event_mode_used && !periodic {
-            return fail(
-                "eventModeUsed = true, but this FMU has no event mode (hasEventMode = false)"
-                    .to_owned(),
-            );
-        }
         let logger = Logger::new(sink, env, name, logging_on);
-        let inst = Instance::<M>::new3(logger, tag_of(&ours), event_mode_used);
-        inst.info(format!(
-            "fmi3InstantiateCoSimulation: {} instantiated (eventModeUsed = {event_mode_used})",
-            M::INFO.name
-        ));
+        let inst = match kind {
+            Kind::Cs { .. } if M::INFO.is_scheduled() => {
+                return fail(
+                    "this FMU has model partitions and supports Scheduled Execution only (FMI 3.0 §5); use fmi3InstantiateScheduledExecution"
+                        .to_owned(),
+                );
+            }
+            Kind::Cs { event_mode_used } if event_mode_used && !periodic => {
+                return fail(
+                    "eventModeUsed = true, but this FMU has no event mode (hasEventMode = false)"
+                        .to_owned(),
+                );
+            }
+            Kind::Cs { event_mode_used } => {
+                let inst = Instance::<M>::new3(logger, tag_of(&ours), event_mode_used);
+                inst.info(format!(
+                    "{func}: {} instantiated (eventModeUsed = {event_mode_used})",
+                    M::INFO.name
+                ));
+                inst
+            }
+            Kind::Se(_) if !crate::xml3::offers_scheduled_execution(&M::INFO) => {
+                return fail(
+                    "this FMU has no clocks, so no Scheduled Execution: it supports Co-Simulation only"
+                        .to_owned(),
+                );
+            }
+            Kind::Se(callbacks) => {
+                let mut inst = Instance::<M>::new3(logger, tag_of(&ours), false);
+                if let Some(f) = inst.fmi3.as_mut() {
+                    f.se = Some(Box::new(Se::new::<M>(callbacks, f.extra)));
+                }
+                inst.info(format!(
+                    "{func}: {} instantiated for Scheduled Execution",
+                    M::INFO.name
+                ));
+                inst
+            }
+        };
         Box::into_raw(Box::new(inst)) as s3::fmi3Instance
     });
     result.unwrap_or(std::ptr::null_mut())
 }
 
-/// fmi3InstantiateModelExchange / fmi3InstantiateScheduledExecution: this FMU is
-/// Co-Simulation only, so NULL with a log line.
+/// fmi3ActivateModelPartition (FMI 3.0 §5.2.2): in clock activation mode, runs the partition
+/// of `clock` at tick `t` (see `instance/scheduled.rs` for the checks).
+///
+/// # Safety
+/// `c` is null or from [`instantiate_se`] and not yet freed.
+pub unsafe fn activate_model_partition<M: Model>(
+    c: s3::fmi3Instance,
+    clock: u32,
+    t: f64,
+) -> Status {
+    let f = "fmi3ActivateModelPartition";
+    // SAFETY: see the function's contract.
+    unsafe { with::<M>(c, f, Call3::Activate, |i| i.activate(f, clock, t)) }
+}
+
+/// fmi3InstantiateModelExchange: not provided, so NULL with a log line.
 ///
 /// # Safety
 /// `env` and `log_message` as the importer passes them.
@@ -108,7 +216,7 @@ pub unsafe fn instantiate_other(
                 callback,
                 env,
                 Level::Error,
-                &format!("{func}: this FMU supports Co-Simulation only"),
+                &format!("{func}: this FMU does not support Model Exchange"),
             );
         }
     });
@@ -561,25 +669,30 @@ pub unsafe fn timing<M: Model>(
             if nvr > 0 && (a.is_null() || (needs_b && b.is_null()) || (needs_q && q.is_null())) {
                 return null_args(inst, func);
             }
-            let (seconds, fraction, changed) = match inst.interval(func, vrs) {
-                Ok(x) => x,
-                Err(s) => return s,
-            };
-            let (num, den) = match (what, fraction) {
-                (Timing::IntervalFraction, None) => {
-                    return inst.fail(format!(
-                        "{func}: the interval {} s is no fraction with a resolution up to 10^6; use fmi3GetIntervalDecimal",
-                        crate::g17(seconds)
-                    ));
-                }
-                (_, f) => f.unwrap_or((0, 1)),
-            };
-            let qualifier = if changed {
-                s3::fmi3IntervalQualifier_fmi3IntervalChanged
-            } else {
-                s3::fmi3IntervalQualifier_fmi3IntervalUnchanged
-            };
+            if nvr == 0
+                && let Err(s) = inst.interval(func, vrs)
+            {
+                return s;
+            }
             for k in 0..nvr {
+                let (seconds, fraction, changed) = match inst.interval(func, &vrs[k..=k]) {
+                    Ok(x) => x,
+                    Err(s) => return s,
+                };
+                let (num, den) = match (what, fraction) {
+                    (Timing::IntervalFraction, None) => {
+                        return inst.fail(format!(
+                            "{func}: the interval {} s is no fraction with a resolution up to 10^6; use fmi3GetIntervalDecimal",
+                            crate::g17(seconds)
+                        ));
+                    }
+                    (_, f) => f.unwrap_or((0, 1)),
+                };
+                let qualifier = if changed {
+                    s3::fmi3IntervalQualifier_fmi3IntervalChanged
+                } else {
+                    s3::fmi3IntervalQualifier_fmi3IntervalUnchanged
+                };
                 // SAFETY: each array was checked non-null above and holds `nvr` elements.
                 unsafe {
                     match what {

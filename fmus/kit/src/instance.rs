@@ -9,6 +9,9 @@ use crate::state::State;
 use crate::sys;
 use crate::table::{Causality, Value, VarType, Variability, Variable};
 
+mod scheduled;
+pub(crate) use scheduled::{Callbacks, Se};
+
 pub(crate) type Status = sys::fmi2Status;
 pub(crate) const OK: Status = sys::fmi2Status_fmi2OK;
 pub(crate) const DISCARD: Status = sys::fmi2Status_fmi2Discard;
@@ -196,6 +199,8 @@ pub(crate) struct Fmi3 {
     /// By FMI 3.0 value reference: the number of scalars of the variable (0: no variable;
     /// an array's vr is its first element's, see `xml3`).
     lens: Box<[u32]>,
+    /// Scheduled Execution instances only (fmi3InstantiateScheduledExecution).
+    pub(crate) se: Option<Box<Se>>,
 }
 
 /// How fmi2Get* reads a value reference.
@@ -526,7 +531,13 @@ impl<M: Model> Instance<M> {
         let mut inst = Self::new(log, tag);
         let vars = M::VARIABLES;
         let extra = crate::xml3::extra(&M::INFO, vars);
-        let top = [extra.time, extra.clock].into_iter().flatten().max();
+        let last_partition = extra
+            .partitions
+            .map(|first| first + M::INFO.partitions.len() as u32 - 1);
+        let top = [extra.time, extra.clock, last_partition]
+            .into_iter()
+            .flatten()
+            .max();
         let len = top.map_or(inst.refs.len(), |t| (t as usize + 1).max(inst.refs.len()));
         let mut refs = inst.refs.to_vec();
         refs.resize(len, UNKNOWN);
@@ -550,6 +561,7 @@ impl<M: Model> Instance<M> {
             clock_active: false,
             extra,
             lens: lens.into_boxed_slice(),
+            se: None,
         });
         inst
     }
@@ -561,7 +573,10 @@ impl<M: Model> Instance<M> {
 
     /// Step mode (FMI 2.0 step complete) or event mode: after initialisation, before the end.
     fn initialized(&self) -> bool {
-        matches!(self.state, State::StepComplete | State::EventMode)
+        matches!(
+            self.state,
+            State::StepComplete | State::EventMode | State::ClockActivation
+        )
     }
 
     /// FMI 3.0: the scalar (FMI 2.0) value references of the variables `vrs`, arrays expanded
@@ -863,7 +878,9 @@ impl<M: Model> Instance<M> {
             match self.state {
                 // Knowns changed: a model built early for reading outputs is stale.
                 State::InitializationMode => self.model = None,
-                State::StepComplete | State::EventMode if e.write != Write::Input => {
+                State::StepComplete | State::EventMode | State::ClockActivation
+                    if e.write != Write::Input =>
+                {
                     let Some(m) = self.model.as_mut() else {
                         continue;
                     };
@@ -918,8 +935,13 @@ impl<M: Model> Instance<M> {
             return self.fail(e);
         }
         self.time = self.start_time;
-        // FMI 3.0 §2.3.4: with eventModeUsed the instance goes to event mode, else step mode.
+        // FMI 3.0 §2.3.4: with eventModeUsed the instance goes to event mode, else step mode;
+        // Scheduled Execution goes to clock activation mode (§5.2.2).
         self.state = match self.fmi3 {
+            Some(Fmi3 { se: Some(_), .. }) => {
+                self.start_clocks();
+                State::ClockActivation
+            }
             Some(Fmi3 {
                 event_mode_used: true,
                 ..
@@ -982,6 +1004,9 @@ impl<M: Model> Instance<M> {
         self.outputs_dirty = true;
         if let Some(f3) = self.fmi3.as_mut() {
             f3.clock_active = false;
+            if let Some(se) = f3.se.as_mut() {
+                se.reset();
+            }
         }
         self.info(format!("{}Reset: back to state instantiated", self.api()));
         OK
@@ -1304,6 +1329,11 @@ impl<M: Model> Instance<M> {
         func: &str,
         vrs: &[u32],
     ) -> Result<(f64, Option<(u64, u64)>, bool), Status> {
+        if let [vr] = vrs
+            && let Some((seconds, fraction)) = self.partition_interval(*vr)
+        {
+            return Ok((seconds, fraction, false));
+        }
         self.check_clock_vrs(func, vrs)?;
         let crate::table::Rate::Periodic(p) = M::INFO.rate else {
             return Err(self.fail(format!("{func}: this FMU has no clock")));

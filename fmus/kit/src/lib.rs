@@ -69,6 +69,7 @@ mod model;
 mod persist;
 
 #[doc(hidden)]
+pub mod compose;
 pub mod export;
 #[doc(hidden)]
 pub mod export3;
@@ -82,8 +83,8 @@ pub use instance::{TICK_TOLERANCE, TIME_TOLERANCE, g17};
 pub use model::{Model, ModelError, StateReader, StateWriter, Values, Vr, Vrs};
 pub use persist::{Component, Persist};
 pub use table::{
-    Causality, Deps, Initial, ModelInfo, Period, Rate, Shape, Unit, Value, VarType, Variability,
-    Variable,
+    Causality, Deps, Initial, ModelInfo, Partition, Period, Rate, Shape, Unit, Value, VarType,
+    Variability, Variable,
 };
 
 /// The table entries (each part a `&[Variable]` of scalars and arrays), in order, expanded to
@@ -154,8 +155,11 @@ pub use fmi_sys::fmi3 as sys3;
 /// Check `M`'s table and generated XML; `export_fmi2!` runs this as a unit test in each FMU crate.
 pub fn check_model<M: Model>(model_identifier: &str) -> Result<(), String> {
     table::validate(&M::INFO, M::VARIABLES)?;
-    let description = xml::model_description(model_identifier, &M::INFO, M::VARIABLES)?;
-    xml::check_model_structure(&description, M::VARIABLES)?;
+    // A model with partitions has no FMI 2.0 description (Scheduled Execution only).
+    if !M::INFO.is_scheduled() {
+        let description = xml::model_description(model_identifier, &M::INFO, M::VARIABLES)?;
+        xml::check_model_structure(&description, M::VARIABLES)?;
+    }
     xml::documentation_html(model_identifier, &M::INFO, M::VARIABLES)?;
     xml3::model_description(model_identifier, &M::INFO, M::VARIABLES)?;
     Ok(())

@@ -85,19 +85,31 @@ macro_rules! __fmu_kit_fmi3_symbols {
 
             #[unsafe(no_mangle)]
             pub unsafe extern "C" fn fmi3InstantiateScheduledExecution(
-                _name: fmi3String,
-                _token: fmi3String,
+                name: fmi3String,
+                token: fmi3String,
                 _res: fmi3String,
                 _visible: fmi3Boolean,
-                _logging_on: fmi3Boolean,
+                logging_on: fmi3Boolean,
                 env: fmi3InstanceEnvironment,
                 log: fmi3LogMessageCallback,
-                _clock_update: fmi3ClockUpdateCallback,
-                _lock: fmi3LockPreemptionCallback,
-                _unlock: fmi3UnlockPreemptionCallback,
+                clock_update: fmi3ClockUpdateCallback,
+                lock: fmi3LockPreemptionCallback,
+                unlock: fmi3UnlockPreemptionCallback,
             ) -> fmi3Instance {
                 // SAFETY: forwarded from the importer.
-                unsafe { e3::instantiate_other("fmi3InstantiateScheduledExecution", env, log) }
+                unsafe {
+                    e3::instantiate_se::<M>(
+                        ID,
+                        name,
+                        token,
+                        logging_on,
+                        env,
+                        log,
+                        clock_update,
+                        lock,
+                        unlock,
+                    )
+                }
             }
             const _: fmi3InstantiateScheduledExecutionTYPE =
                 Some(fmi3InstantiateScheduledExecution);
@@ -1150,17 +1162,11 @@ macro_rules! __fmu_kit_fmi3_symbols {
             #[unsafe(no_mangle)]
             pub unsafe extern "C" fn fmi3ActivateModelPartition(
                 c: fmi3Instance,
-                _clock: fmi3ValueReference,
-                _t: fmi3Float64,
+                clock: fmi3ValueReference,
+                t: fmi3Float64,
             ) -> fmi3Status {
                 // SAFETY: forwarded from the importer.
-                unsafe {
-                    e3::unsupported::<M>(
-                        c,
-                        "fmi3ActivateModelPartition",
-                        "Scheduled Execution is not supported",
-                    )
-                }
+                unsafe { e3::activate_model_partition::<M>(c, clock, t) }
             }
             const _: fmi3ActivateModelPartitionTYPE = Some(fmi3ActivateModelPartition);
 

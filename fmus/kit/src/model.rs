@@ -108,8 +108,10 @@ impl Values {
         self.slots.get(vr as usize).copied().flatten()
     }
 
+    /// Sets known `vr` to `v` (ignored beyond the table): for a model that feeds the inputs
+    /// of models it is made of (a Scheduled Execution FMU chaining other FMUs' models).
     #[inline]
-    pub(crate) fn set(&mut self, vr: u32, v: Value) {
+    pub fn set(&mut self, vr: u32, v: Value) {
         if let Some(slot) = self.slots.get_mut(vr as usize) {
             *slot = Some(v);
         }
@@ -229,6 +231,24 @@ pub trait Model: Clone + Send + Sized + 'static {
     fn outputs(&mut self, values: &Values, t: f64) -> Result<(), ModelError> {
         let _ = (values, t);
         Ok(())
+    }
+
+    /// FMI 3.0 Scheduled Execution (FMI 3.0 §5.2.2, fmi3ActivateModelPartition): run
+    /// partition `partition` (index into `INFO.partitions`) at its tick `t`, over one
+    /// interval `h`, with the inputs in `values`. Afterwards `get` shows the outputs of this
+    /// activation; those of the other partitions stay as they were. Only models with
+    /// partitions implement it.
+    fn activate(
+        &mut self,
+        values: &Values,
+        partition: usize,
+        t: f64,
+        h: f64,
+    ) -> Result<(), ModelError> {
+        let _ = (values, t, h);
+        Err(ModelError::new(format!(
+            "this model has no partition {partition}"
+        )))
     }
 
     /// A tunable parameter `vr` was set between steps; `values` already holds the new value.

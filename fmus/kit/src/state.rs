@@ -20,6 +20,9 @@ pub enum State {
     Fatal,
     /// FMI 3.0 only: event mode (clock activations, fmi3UpdateDiscreteStates).
     EventMode,
+    /// FMI 3.0 Scheduled Execution only: clock activation mode (FMI 3.0 §5.2.2), where the
+    /// importer activates model partitions.
+    ClockActivation,
 }
 
 impl State {
@@ -41,6 +44,7 @@ impl State {
             Error,
             Fatal,
             EventMode,
+            // ClockActivation is not here: no FMU state is taken in it (Call3::FmuState).
         ]
         .get(b as usize)
         .copied()
@@ -57,6 +61,7 @@ impl fmt::Display for State {
             State::Terminated => "terminated",
             State::Error => "error",
             State::Fatal => "fatal",
+            State::ClockActivation => "clock activation mode",
         })
     }
 }
@@ -68,6 +73,7 @@ const TERM: u8 = State::Terminated.bit();
 const ERR: u8 = State::Error.bit();
 const FATAL: u8 = State::Fatal.bit();
 const EVENT: u8 = State::EventMode.bit();
+const ACT: u8 = State::ClockActivation.bit();
 
 /// A group of calls with one mask of the states they are legal in.
 pub trait Legal: Copy {
@@ -118,6 +124,8 @@ pub enum Call3 {
     Free,
     /// fmi3DoStep.
     DoStep,
+    /// fmi3ActivateModelPartition (Scheduled Execution).
+    Activate,
     /// A function this FMU does not provide: fmi3Error with a line saying so in every state
     /// but fatal.
     Unsupported,
@@ -127,16 +135,20 @@ impl Call3 {
     const fn mask(self) -> u8 {
         let all = INST | INIT | EVENT | STEP | TERM | ERR;
         match self {
-            Call3::SetDebugLogging | Call3::Reset | Call3::FmuState | Call3::Unsupported => all,
+            Call3::SetDebugLogging | Call3::Reset | Call3::Unsupported => all | ACT,
+            // Scheduled Execution declares canGetAndSetFMUState = false.
+            Call3::FmuState => all,
             Call3::EnterInitializationMode => INST,
             Call3::ExitInitializationMode => INIT,
             Call3::EnterEventMode | Call3::DoStep => STEP,
             Call3::EventMode | Call3::Clock => EVENT,
-            Call3::Terminate => EVENT | STEP | ERR,
-            Call3::Get => INIT | EVENT | STEP | TERM | ERR,
-            Call3::Set => INST | INIT | EVENT | STEP,
-            Call3::Interval => INIT | EVENT,
-            Call3::Free => all | FATAL,
+            // FMI 3.0 §5.2.2: fmi3ActivateModelPartition in clock activation mode only.
+            Call3::Activate => ACT,
+            Call3::Terminate => EVENT | STEP | ACT | ERR,
+            Call3::Get => INIT | EVENT | STEP | ACT | TERM | ERR,
+            Call3::Set => INST | INIT | EVENT | STEP | ACT,
+            Call3::Interval => INIT | EVENT | ACT,
+            Call3::Free => all | ACT | FATAL,
         }
     }
 }
@@ -222,6 +234,11 @@ mod tests {
         assert_eq!(State::from_u8(7), None);
         // FMI 3.0: event mode is its own state; nothing of FMI 2.0 is legal there.
         assert!(Call3::EventMode.legal(State::EventMode));
+        // Scheduled Execution: activations in clock activation mode only, no steps there.
+        assert!(Call3::Activate.legal(State::ClockActivation));
+        assert!(!Call3::Activate.legal(State::StepComplete));
+        assert!(!Call3::DoStep.legal(State::ClockActivation));
+        assert!(!Call3::FmuState.legal(State::ClockActivation));
         assert!(!Call3::DoStep.legal(State::EventMode));
         assert!(Call3::EnterEventMode.legal(State::StepComplete));
         assert!(!Call3::Clock.legal(State::StepComplete));

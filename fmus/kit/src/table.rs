@@ -536,6 +536,43 @@ pub enum Rate {
     Periodic(Period),
 }
 
+/// A model partition of a Scheduled Execution FMU (FMI 3.0 §5.1): a time-based periodic input
+/// clock of constant interval `num/den` s, the importer's priority for it (0 is the highest;
+/// FMI 3.0 §2.4.7.5 `priority`) and the outputs it computes (clocked by it).
+#[derive(Clone, Copy, Debug)]
+pub struct Partition {
+    /// The clock's name, e.g. `joint_clock`.
+    pub name: &'static str,
+    /// The clock's description.
+    pub description: &'static str,
+    /// The interval, exactly.
+    pub period: Period,
+    /// Priority among the clocks (smaller runs first at one instant).
+    pub priority: u32,
+    /// The outputs this partition computes (table entries, first element of arrays).
+    pub outputs: &'static [Variable],
+}
+
+impl Partition {
+    /// A partition `name` of interval `num/den` s and priority `priority`.
+    pub const fn new(
+        name: &'static str,
+        description: &'static str,
+        num: u64,
+        den: u64,
+        priority: u32,
+        outputs: &'static [Variable],
+    ) -> Self {
+        Partition {
+            name,
+            description,
+            period: Period::new(num, den),
+            priority,
+            outputs,
+        }
+    }
+}
+
 /// Model-level facts for modelDescription.xml.
 #[derive(Clone, Copy, Debug)]
 pub struct ModelInfo {
@@ -556,6 +593,9 @@ pub struct ModelInfo {
     /// The Real parameter (s) that sets the period of a periodic model, if it has one; the
     /// vendor annotation names it so that a master schedules the value actually set.
     pub period_parameter: Option<&'static str>,
+    /// FMI 3.0 Scheduled Execution only (no Co-Simulation): the model partitions, run by
+    /// [`crate::Model::activate`]. Empty for every other model.
+    pub partitions: &'static [Partition],
 }
 
 impl ModelInfo {
@@ -570,7 +610,22 @@ impl ModelInfo {
             step_hint: None,
             units: &[],
             period_parameter: None,
+            partitions: &[],
         }
+    }
+    /// A Scheduled Execution model of these partitions (FMI 3.0 §5), stop time 10 s.
+    pub const fn scheduled(
+        name: &'static str,
+        description: &'static str,
+        partitions: &'static [Partition],
+    ) -> Self {
+        let mut m = Self::continuous(name, description);
+        m.partitions = partitions;
+        m
+    }
+    /// Is this a Scheduled Execution model (partitions, no Co-Simulation)?
+    pub const fn is_scheduled(&self) -> bool {
+        !self.partitions.is_empty()
     }
     /// A periodic model of period `num/den` seconds, stop time 10 s.
     pub const fn periodic(

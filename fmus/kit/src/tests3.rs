@@ -549,3 +549,242 @@ fn fmu_state_round_trips_in_event_mode() {
         }
     }
 }
+
+// ---- Scheduled Execution (FMI 3.0 §5) ----
+
+/// Two partitions: `slow` (1/4 s, priority 0) counts its ticks in `n_slow`; `fast` (1/10 s,
+/// priority 1) shows `y = u + n_slow` (a clocked variable of the other partition) and counts
+/// in `n_fast`; `last_t` is the time of the last activation.
+#[derive(Clone, Debug)]
+struct Two {
+    n_slow: f64,
+    n_fast: f64,
+    y: f64,
+    last_t: f64,
+}
+
+const TU: Variable = Variable::real("u", 0).input().start(0.5);
+const N_SLOW: Variable = Variable::real("n_slow", 1).sampled();
+const N_FAST: Variable = Variable::real("n_fast", 2).sampled();
+const TY: Variable = Variable::real("y", 3).sampled();
+const LAST_T: Variable = Variable::real("last_t", 4).sampled();
+const TWO_PARTITIONS: &[Partition] = &[
+    Partition::new("slow", "slow partition", 1, 4, 0, &[N_SLOW]),
+    Partition::new("fast", "fast partition", 1, 10, 1, &[N_FAST, TY, LAST_T]),
+];
+// Two: time is vr 5, the clocks 6 (slow) and 7 (fast).
+const SLOW: u32 = 6;
+const FAST: u32 = 7;
+
+impl Model for Two {
+    const INFO: ModelInfo = ModelInfo::scheduled("two", "two partitions", TWO_PARTITIONS);
+    const VARIABLES: &'static [Variable] = variables![&[TU, N_SLOW, N_FAST, TY, LAST_T]];
+    fn new(_: &Values) -> Result<Self, ModelError> {
+        Ok(Two {
+            n_slow: 0.0,
+            n_fast: 0.0,
+            y: 0.0,
+            last_t: -1.0,
+        })
+    }
+    fn activate(&mut self, v: &Values, p: usize, t: f64, _h: f64) -> Result<(), ModelError> {
+        match p {
+            0 => self.n_slow += 1.0,
+            _ => {
+                self.y = v.real(TU) + self.n_slow;
+                self.n_fast += 1.0;
+            }
+        }
+        self.last_t = t;
+        Ok(())
+    }
+    fn get(&self, vr: u32) -> Option<Value> {
+        read!(vr; N_SLOW => self.n_slow, N_FAST => self.n_fast, TY => self.y, LAST_T => self.last_t)
+    }
+    state!();
+}
+
+impl<M: Model> I3<M> {
+    fn new_se(lock: fmi3LockPreemptionCallback) -> Self {
+        let log: Box<Messages> = Box::default();
+        let token =
+            CString::new(xml3::instantiation_token("m", &M::INFO, M::VARIABLES).unwrap()).unwrap();
+        // SAFETY: valid strings and callbacks; the Messages box outlives the instance.
+        let c = unsafe {
+            e3::instantiate_se::<M>(
+                "m",
+                c"inst".as_ptr(),
+                token.as_ptr(),
+                true,
+                &*log as *const Messages as *mut c_void,
+                Some(log_message),
+                None,
+                lock,
+                lock,
+            )
+        };
+        I3 {
+            c,
+            log,
+            _m: std::marker::PhantomData,
+        }
+    }
+    fn activate(&self, clock: u32, t: f64) -> Result<(), String> {
+        // SAFETY: a live instance.
+        let s = unsafe { e3::activate_model_partition::<M>(self.c, clock, t) };
+        if s == OK { Ok(()) } else { Err(self.last()) }
+    }
+}
+
+thread_local! {
+    static LOCKS: std::cell::Cell<u32> = const { std::cell::Cell::new(0) };
+}
+unsafe extern "C" fn count_lock() {
+    LOCKS.with(|l| l.set(l.get() + 1));
+}
+
+#[test]
+fn scheduled_execution_runs_each_partition_at_its_ticks() {
+    let i = I3::<Two>::new_se(Some(count_lock));
+    assert!(!i.c.is_null(), "{}", i.last());
+    // Not before initialisation: clock activation mode comes after it.
+    let e = i.activate(FAST, 0.0).unwrap_err();
+    assert!(e.contains("illegal call in state instantiated"), "{e}");
+    i.init(0.0);
+    // In clock activation mode fmi3DoStep and event mode do not exist.
+    assert_eq!(i.step(0.0, 0.1).0, ERR);
+    assert!(
+        i.last()
+            .contains("illegal call in state clock activation mode")
+    );
+    // t = 0: both tick, slow first (priority 0); y reads the slow partition's count.
+    i.set(&[0], &[2.0]).unwrap();
+    i.activate(SLOW, 0.0).unwrap();
+    i.activate(FAST, 0.0).unwrap();
+    assert_eq!(i.get(&[1, 2, 3, 4], 4).unwrap(), [1.0, 1.0, 3.0, 0.0]);
+    // Ticks 1 and 2 of fast, then t = 0.25: slow only (0.25 is no tenth).
+    i.activate(FAST, 0.1).unwrap();
+    i.activate(FAST, 0.2).unwrap();
+    i.activate(SLOW, 0.25).unwrap();
+    assert_eq!(i.get(&[1, 2, 3, 4], 4).unwrap(), [2.0, 3.0, 3.0, 0.25]);
+    // An input set between activations changes nothing until the next one.
+    i.set(&[0], &[10.0]).unwrap();
+    assert_eq!(i.get(&[3], 1).unwrap(), [3.0]);
+    i.activate(FAST, 0.30000000000000004).unwrap();
+    assert_eq!(i.get(&[3, 5], 2).unwrap(), [12.0, 0.3]);
+    // lockPreemption and unlockPreemption around each of the 6 activations.
+    assert_eq!(LOCKS.with(|l| l.get()), 12);
+    // The exact intervals of the clocks.
+    let (mut num, mut den, mut q) = ([0u64; 2], [0u64; 2], [0; 2]);
+    // SAFETY: two vrs, two slots per array.
+    let s = unsafe {
+        e3::timing::<Two>(
+            i.c,
+            "fmi3GetIntervalFraction",
+            e3::Timing::IntervalFraction,
+            [SLOW, FAST].as_ptr(),
+            2,
+            num.as_mut_ptr() as *mut c_void,
+            den.as_mut_ptr(),
+            q.as_mut_ptr(),
+        )
+    };
+    assert_eq!((s, num, den), (OK, [1, 1], [4, 10]), "{}", i.last());
+    assert_eq!(i.call(e3::terminate::<Two>), OK);
+}
+
+#[test]
+fn scheduled_execution_refuses_wrong_clocks_times_and_orders() {
+    let i = I3::<Two>::new_se(None);
+    i.init(0.0);
+    let e = i.activate(99, 0.0).unwrap_err();
+    assert!(
+        e.contains("value reference 99 is not an input clock of this FMU (its clocks: slow (vr 6), fast (vr 7))"),
+        "{e}"
+    );
+    // Not at the same instant against the priorities.
+    i.activate(FAST, 0.0).unwrap();
+    let e = i.activate(SLOW, 0.0).unwrap_err();
+    assert!(
+        e.contains("clock slow (priority 0) activated at t = 0 after clock fast (priority 1) at the same instant"),
+        "{e}"
+    );
+    let i = I3::<Two>::new_se(None);
+    i.init(0.0);
+    i.activate(SLOW, 0.0).unwrap();
+    i.activate(FAST, 0.0).unwrap();
+    // Off the grid, a skipped tick, a tick run already, time going back.
+    let e = i.activate(FAST, 0.15).unwrap_err();
+    assert!(
+        e.contains("t = 0.14999999999999999 is not a tick of clock fast (interval 1/10 s from t = 0); its next tick is 1 at t = 0.10000000000000001"),
+        "{e}"
+    );
+    let e = i.activate(FAST, 0.2).unwrap_err();
+    assert!(
+        e.contains("(tick 2), but its tick 1 at t = 0.10000000000000001 was never activated"),
+        "{e}"
+    );
+    let e = i.activate(SLOW, 0.0).unwrap_err();
+    assert!(
+        e.contains("(tick 0), which has run already; its next tick is 1 at t = 0.25"),
+        "{e}"
+    );
+    i.activate(FAST, 0.1).unwrap();
+    i.activate(FAST, 0.2).unwrap();
+    i.activate(FAST, 0.3).unwrap();
+    let e = i.activate(SLOW, 0.25).unwrap_err();
+    assert!(
+        e.contains("clock slow activated at t = 0.25, before the last activation (clock fast at t = 0.29999999999999999)"),
+        "{e}"
+    );
+    // Within the tolerance of the Co-Simulation path a tick is the tick.
+    i.activate(FAST, 0.4 + 1e-9).unwrap();
+    assert_eq!(i.get(&[4], 1).unwrap(), [0.4]);
+    // fmi3Reset: back to tick 0.
+    assert_eq!(i.call(e3::reset::<Two>), OK);
+    i.init(0.0);
+    i.activate(SLOW, 0.0).unwrap();
+}
+
+#[test]
+fn a_model_with_partitions_is_scheduled_execution_only() {
+    let xml = xml3::model_description("two", &Two::INFO, Two::VARIABLES).unwrap();
+    assert!(!xml.contains("<CoSimulation"));
+    assert!(xml.contains(
+        r#"<ScheduledExecution modelIdentifier="two" canGetAndSetFMUState="false" canSerializeFMUState="false"/>"#
+    ));
+    assert!(xml.contains(r#"<Clock name="slow" valueReference="6" description="slow partition" causality="input" variability="discrete" intervalVariability="constant" intervalDecimal="0.25" supportsFraction="true" resolution="4" intervalCounter="1" priority="0"/>"#), "{xml}");
+    assert!(xml.contains(r#"name="y" valueReference="3" causality="output" variability="discrete" initial="calculated" clocks="7""#), "{xml}");
+    assert!(xml.contains(r#"name="n_slow" valueReference="1" causality="output" variability="discrete" initial="calculated" clocks="6""#), "{xml}");
+    // No FMI 2.0 description, and Co-Simulation is refused.
+    assert!(xml::model_description("two", &Two::INFO, Two::VARIABLES).is_err());
+    let i = I3::<Two>::new(false);
+    assert!(i.c.is_null());
+    assert!(
+        i.last().contains("Scheduled Execution only"),
+        "{}",
+        i.last()
+    );
+    // A periodic model offers both, its clock with priority 0.
+    let xml = xml3::model_description("tick", &Tick3::INFO, Tick3::VARIABLES).unwrap();
+    assert!(xml.contains("<CoSimulation ") && xml.contains("<ScheduledExecution "));
+    assert!(
+        xml.contains(r#"intervalCounter="1" priority="0"/>"#),
+        "{xml}"
+    );
+}
+
+#[test]
+fn a_periodic_model_in_scheduled_execution_ticks_at_each_activation() {
+    let i = I3::<Tick3>::new_se(None);
+    assert!(!i.c.is_null(), "{}", i.last());
+    i.init(0.5);
+    i.set(&[1], &[10.0]).unwrap();
+    // Tick 0 at the start time: y = u + z before the update, z counts after it.
+    i.activate(CLOCK, 0.5).unwrap();
+    assert_eq!(i.get(&[2, 3], 2).unwrap(), [10.0, -1.0]);
+    i.activate(CLOCK, 0.5 + 1.0 / 120.0).unwrap();
+    assert_eq!(i.get(&[0, 2, 3], 3).unwrap(), [1.0, 11.0, 0.5]);
+    let e = i.activate(CLOCK, 0.5 + 1.5 / 120.0).unwrap_err();
+    assert!(e.contains("is not a tick of clock clock"), "{e}");
+}

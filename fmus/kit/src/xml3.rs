@@ -74,6 +74,9 @@ pub struct Extra {
     pub time: Option<u32>,
     /// The input clock of a periodic model.
     pub clock: Option<u32>,
+    /// The first of the partition clocks of a Scheduled Execution model, one per partition
+    /// in the order of `ModelInfo::partitions`.
+    pub partitions: Option<u32>,
 }
 
 /// [`Extra`] of a table.
@@ -86,12 +89,47 @@ pub fn extra(info: &ModelInfo, vars: &[Variable]) -> Extra {
     let has_time = vars.iter().any(|v| v.causality == Causality::Independent);
     let time = (!has_time).then(&mut take);
     let clock = matches!(info.rate, Rate::Periodic(_)).then(&mut take);
-    Extra { time, clock }
+    let partitions = info.is_scheduled().then(|| {
+        let first = take();
+        for _ in 1..info.partitions.len() {
+            take();
+        }
+        first
+    });
+    Extra {
+        time,
+        clock,
+        partitions,
+    }
+}
+
+/// Does the FMU offer Scheduled Execution (FMI 3.0 §5)? Models with partitions (only that),
+/// and periodic models: their one clock is one partition, beside Co-Simulation.
+pub fn offers_scheduled_execution(info: &ModelInfo) -> bool {
+    info.is_scheduled() || matches!(info.rate, Rate::Periodic(_))
+}
+
+/// The clock `v` is clocked by: the periodic model's clock, or the partition that lists it.
+fn clock_of(info: &ModelInfo, extra: &Extra, v: &Variable) -> Option<u32> {
+    if let Some(first) = extra.partitions {
+        return info
+            .partitions
+            .iter()
+            .position(|p| p.outputs.iter().any(|o| o.vr == v.vr))
+            .map(|k| first + k as u32);
+    }
+    is_clocked(info, v).then_some(extra.clock).flatten()
 }
 
 /// Is this variable in the periodic model's clocked partition (FMI 3.0 §2.2.9)? The discrete
 /// outputs (the samples, held between ticks); inputs stay continuous, sampled at the ticks.
 pub fn is_clocked(info: &ModelInfo, v: &Variable) -> bool {
+    if info.is_scheduled() {
+        return info
+            .partitions
+            .iter()
+            .any(|p| p.outputs.iter().any(|o| o.vr == v.vr));
+    }
     matches!(info.rate, Rate::Periodic(_))
         && v.causality == Causality::Output
         && v.variability == table::Variability::Discrete
@@ -176,6 +214,49 @@ fn is_initial_unknown(info: &ModelInfo, v: &Variable) -> bool {
     }
 }
 
+/// A Scheduled Execution model: positive intervals, distinct clock names, every discrete
+/// output in exactly one partition and nothing else in one.
+fn check_partitions(info: &ModelInfo, entries: &[Entry]) -> Result<(), String> {
+    for (k, p) in info.partitions.iter().enumerate() {
+        if p.period.num == 0 || p.period.den == 0 {
+            return Err(format!("partition {}: interval must be positive", p.name));
+        }
+        if info.partitions[..k].iter().any(|q| q.name == p.name)
+            || entries.iter().any(|e| e.var.name == p.name)
+        {
+            return Err(format!("partition {}: the name is taken", p.name));
+        }
+        for o in p.outputs {
+            if !entries
+                .iter()
+                .any(|e| e.var.vr == o.vr && e.var.name == o.name)
+            {
+                return Err(format!(
+                    "partition {}: {} is not a variable of the table",
+                    p.name, o.name
+                ));
+            }
+        }
+    }
+    for e in entries.iter().filter(|_| info.is_scheduled()) {
+        let v = &e.var;
+        let n = info
+            .partitions
+            .iter()
+            .filter(|p| p.outputs.iter().any(|o| o.vr == v.vr))
+            .count();
+        let discrete_output =
+            v.causality == Causality::Output && v.variability == table::Variability::Discrete;
+        if discrete_output != (n == 1) {
+            return Err(format!(
+                "variable {}: a discrete output of a model with partitions is in exactly one partition (it is in {n}), and nothing else is",
+                v.name
+            ));
+        }
+    }
+    Ok(())
+}
+
 fn render(model_identifier: &str, info: &ModelInfo, vars: &[Variable]) -> Result<String, String> {
     table::validate(info, vars)?;
     let entries = entries(vars)?;
@@ -187,6 +268,7 @@ fn render(model_identifier: &str, info: &ModelInfo, vars: &[Variable]) -> Result
             ));
         }
     }
+    check_partitions(info, &entries)?;
     let periodic = matches!(info.rate, Rate::Periodic(_));
     let mut x = String::new();
     let w = &mut x;
@@ -198,11 +280,21 @@ fn render(model_identifier: &str, info: &ModelInfo, vars: &[Variable]) -> Result
         escape(info.description)
     );
     // Periodic models have event mode (their clock); every model takes any step (lib.rs).
-    let _ = writeln!(
-        w,
-        r#"  <CoSimulation modelIdentifier="{}" canHandleVariableCommunicationStepSize="true" canGetAndSetFMUState="true" canSerializeFMUState="true" hasEventMode="{periodic}" providesIntermediateUpdate="false" canReturnEarlyAfterIntermediateUpdate="false"/>"#,
-        escape(model_identifier)
-    );
+    if !info.is_scheduled() {
+        let _ = writeln!(
+            w,
+            r#"  <CoSimulation modelIdentifier="{}" canHandleVariableCommunicationStepSize="true" canGetAndSetFMUState="true" canSerializeFMUState="true" hasEventMode="{periodic}" providesIntermediateUpdate="false" canReturnEarlyAfterIntermediateUpdate="false"/>"#,
+            escape(model_identifier)
+        );
+    }
+    // FMI 3.0 §5: the same binary, the clocks as model partitions (no FMU state in SE).
+    if offers_scheduled_execution(info) {
+        let _ = writeln!(
+            w,
+            r#"  <ScheduledExecution modelIdentifier="{}" canGetAndSetFMUState="false" canSerializeFMUState="false"/>"#,
+            escape(model_identifier)
+        );
+    }
     units_and_categories(w, info, vars)?;
     let step = match info.rate {
         Rate::Periodic(p) => Some(p.seconds()),
@@ -247,7 +339,7 @@ fn render(model_identifier: &str, info: &ModelInfo, vars: &[Variable]) -> Result
         if let Some(init) = v.initial {
             let _ = write!(w, r#" initial="{}""#, initial_text(init));
         }
-        if let (true, Some(clock)) = (is_clocked(info, v), extra.clock) {
+        if let Some(clock) = clock_of(info, &extra, v) {
             let _ = write!(w, r#" clocks="{clock}""#);
         }
         if v.start.is_some() {
@@ -290,8 +382,22 @@ fn render(model_identifier: &str, info: &ModelInfo, vars: &[Variable]) -> Result
         };
         let _ = writeln!(
             w,
-            r#"    <Clock name="clock" valueReference="{vr}" description="The sample clock: each activation is one tick of the model" causality="input" variability="discrete" {attrs}{end}"#
+            r#"    <Clock name="clock" valueReference="{vr}" description="The sample clock: each activation is one tick of the model" causality="input" variability="discrete" {attrs} priority="0"{end}"#
         );
+    }
+    if let Some(first) = extra.partitions {
+        for (p, vr) in info.partitions.iter().zip(first..) {
+            let _ = writeln!(
+                w,
+                r#"    <Clock name="{}" valueReference="{vr}" description="{}" causality="input" variability="discrete" intervalVariability="constant" intervalDecimal="{}" supportsFraction="true" resolution="{}" intervalCounter="{}" priority="{}"/>"#,
+                escape(p.name),
+                escape(p.description),
+                real_text(p.period.seconds()),
+                p.period.den,
+                p.period.num,
+                p.priority
+            );
+        }
     }
     let _ = writeln!(w, "  </ModelVariables>");
 
@@ -403,7 +509,7 @@ mod tests {
         assert!(line(&xml, r#"name="time""#).contains(r#"valueReference="18""#));
         assert_eq!(
             line(&xml, "<Clock "),
-            r#"<Clock name="clock" valueReference="19" description="The sample clock: each activation is one tick of the model" causality="input" variability="discrete" intervalVariability="constant" intervalDecimal="0.008333333333333333" supportsFraction="true" resolution="120" intervalCounter="1"/>"#
+            r#"<Clock name="clock" valueReference="19" description="The sample clock: each activation is one tick of the model" causality="input" variability="discrete" intervalVariability="constant" intervalDecimal="0.008333333333333333" supportsFraction="true" resolution="120" intervalCounter="1" priority="0"/>"#
         );
         assert!(line(&xml, r#"name="theta_m""#).contains(r#" clocks="19""#));
         assert!(line(&xml, r#"name="ok""#).contains(r#" clocks="19""#));
@@ -437,7 +543,8 @@ mod tests {
             extra(&info, VARS),
             Extra {
                 time: Some(18),
-                clock: Some(19)
+                clock: Some(19),
+                partitions: None,
             }
         );
     }
@@ -455,7 +562,7 @@ mod tests {
         let xml = model_description("m", &info, WITH_P).unwrap();
         let clock = line(&xml, "<Clock ");
         assert!(clock.contains(
-            r#"intervalVariability="fixed" supportsFraction="true"><Annotations><Annotation type="org.delta-cosim"><Interval parameter="period"/></Annotation></Annotations></Clock>"#
+            r#"intervalVariability="fixed" supportsFraction="true" priority="0"><Annotations><Annotation type="org.delta-cosim"><Interval parameter="period"/></Annotation></Annotations></Clock>"#
         ));
         assert!(!clock.contains("intervalDecimal") && !clock.contains("intervalCounter"));
         let continuous = ModelInfo::continuous("m", "");

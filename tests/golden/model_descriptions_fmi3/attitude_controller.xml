@@ -1,6 +1,7 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="attitude_controller" instantiationToken="{86823dae-d8e6-59cb-1b21-3f76fbf20978}" description="Geometric PD / PD+FF attitude controller with Luenberger or Riemannian observer (physics.md 4.5-4.7)." generationTool="delta-cosim fmu-kit" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="3.0" modelName="attitude_controller" instantiationToken="{5e609d36-c44b-0fad-0de1-e06f99f42fe0}" description="Geometric PD / PD+FF attitude controller with Luenberger or Riemannian observer (physics.md 4.5-4.7)." generationTool="delta-cosim fmu-kit" variableNamingConvention="structured">
   <CoSimulation modelIdentifier="attitude_controller" canHandleVariableCommunicationStepSize="true" canGetAndSetFMUState="true" canSerializeFMUState="true" hasEventMode="true" providesIntermediateUpdate="false" canReturnEarlyAfterIntermediateUpdate="false"/>
+  <ScheduledExecution modelIdentifier="attitude_controller" canGetAndSetFMUState="false" canSerializeFMUState="false"/>
   <UnitDefinitions>
     <Unit name="s"><BaseUnit s="1"/></Unit>
     <Unit name="N.m/rad"><BaseUnit kg="1" m="2" s="-2" rad="-1"/></Unit>
@@ -54,7 +55,7 @@
     <Float64 name="e_track_omega" valueReference="67" description="Norm of the control velocity error e_omega" causality="output" variability="discrete" initial="calculated" clocks="71" unit="rad/s"/>
     <Float64 name="K_P_gain" valueReference="68" description="k_P in use (N.m/rad; 1/s2 per unit inertia when gains = 1, 2)" causality="output" variability="discrete" initial="calculated" clocks="71"/>
     <Float64 name="K_D_gain" valueReference="69" description="k_D in use (N.m.s/rad; 1/s per unit inertia when gains = 1, 2)" causality="output" variability="discrete" initial="calculated" clocks="71"/>
-    <Clock name="clock" valueReference="71" description="The sample clock: each activation is one tick of the model" causality="input" variability="discrete" intervalVariability="fixed" supportsFraction="true"><Annotations><Annotation type="org.delta-cosim"><Interval parameter="period"/></Annotation></Annotations></Clock>
+    <Clock name="clock" valueReference="71" description="The sample clock: each activation is one tick of the model" causality="input" variability="discrete" intervalVariability="fixed" supportsFraction="true" priority="0"><Annotations><Annotation type="org.delta-cosim"><Interval parameter="period"/></Annotation></Annotations></Clock>
   </ModelVariables>
   <ModelStructure>
     <Output valueReference="50" dependencies="30 39"/>

@@ -1,6 +1,7 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="attitude_sensor" instantiationToken="{904a9f49-bf90-ef4c-86b7-6af4ab5ded53}" description="Sampled attitude and angular-velocity sensor with seeded noise (physics.md 4.7)." generationTool="delta-cosim fmu-kit" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="3.0" modelName="attitude_sensor" instantiationToken="{5810c3b8-3164-afe0-29bd-dfe0b7391d81}" description="Sampled attitude and angular-velocity sensor with seeded noise (physics.md 4.7)." generationTool="delta-cosim fmu-kit" variableNamingConvention="structured">
   <CoSimulation modelIdentifier="attitude_sensor" canHandleVariableCommunicationStepSize="true" canGetAndSetFMUState="true" canSerializeFMUState="true" hasEventMode="true" providesIntermediateUpdate="false" canReturnEarlyAfterIntermediateUpdate="false"/>
+  <ScheduledExecution modelIdentifier="attitude_sensor" canGetAndSetFMUState="false" canSerializeFMUState="false"/>
   <UnitDefinitions>
     <Unit name="s"><BaseUnit s="1"/></Unit>
     <Unit name="rad"><BaseUnit rad="1"/></Unit>
@@ -26,7 +27,7 @@
     <Float64 name="omega" valueReference="19" description="True body angular velocity" causality="input" variability="continuous" start="0.0 0.0 0.0" unit="rad/s"><Dimension start="3"/></Float64>
     <Float64 name="R_m" valueReference="30" description="Measured attitude R_m = R exp(n^)" causality="output" variability="discrete" initial="calculated" clocks="43" unit="1"><Dimension start="3"/><Dimension start="3"/></Float64>
     <Float64 name="omega_m" valueReference="39" description="Measured angular velocity" causality="output" variability="discrete" initial="calculated" clocks="43" unit="rad/s"><Dimension start="3"/></Float64>
-    <Clock name="clock" valueReference="43" description="The sample clock: each activation is one tick of the model" causality="input" variability="discrete" intervalVariability="fixed" supportsFraction="true"><Annotations><Annotation type="org.delta-cosim"><Interval parameter="period"/></Annotation></Annotations></Clock>
+    <Clock name="clock" valueReference="43" description="The sample clock: each activation is one tick of the model" causality="input" variability="discrete" intervalVariability="fixed" supportsFraction="true" priority="0"><Annotations><Annotation type="org.delta-cosim"><Interval parameter="period"/></Annotation></Annotations></Clock>
   </ModelVariables>
   <ModelStructure>
     <Output valueReference="30" dependencies="10"/>

@@ -1,6 +1,7 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="camera" instantiationToken="{5c427620-cc49-aecc-e124-6f980eac7a4f}" description="Eye-in-hand pinhole camera at 120 Hz with r-frame latency and seeded pixel noise (physics.md §6.2)." generationTool="delta-cosim fmu-kit" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="3.0" modelName="camera" instantiationToken="{94e4d6c5-5ebe-043a-767f-01080371d939}" description="Eye-in-hand pinhole camera at 120 Hz with r-frame latency and seeded pixel noise (physics.md §6.2)." generationTool="delta-cosim fmu-kit" variableNamingConvention="structured">
   <CoSimulation modelIdentifier="camera" canHandleVariableCommunicationStepSize="true" canGetAndSetFMUState="true" canSerializeFMUState="true" hasEventMode="true" providesIntermediateUpdate="false" canReturnEarlyAfterIntermediateUpdate="false"/>
+  <ScheduledExecution modelIdentifier="camera" canGetAndSetFMUState="false" canSerializeFMUState="false"/>
   <UnitDefinitions>
     <Unit name="px"/>
     <Unit name="m"><BaseUnit m="1"/></Unit>
@@ -37,7 +38,7 @@
     <Boolean name="valid" valueReference="23" description="Ball in front of the lens and inside the image" causality="output" variability="discrete" initial="calculated" clocks="28"/>
     <Float64 name="t_capture" valueReference="24" description="Capture time of the released frame" causality="output" variability="discrete" initial="calculated" clocks="28" unit="s"/>
     <Int32 name="frame" valueReference="25" description="Index of the released frame (-1 before the first)" causality="output" variability="discrete" initial="calculated" clocks="28"/>
-    <Clock name="clock" valueReference="28" description="The sample clock: each activation is one tick of the model" causality="input" variability="discrete" intervalVariability="fixed" supportsFraction="true"><Annotations><Annotation type="org.delta-cosim"><Interval parameter="period"/></Annotation></Annotations></Clock>
+    <Clock name="clock" valueReference="28" description="The sample clock: each activation is one tick of the model" causality="input" variability="discrete" intervalVariability="fixed" supportsFraction="true" priority="0"><Annotations><Annotation type="org.delta-cosim"><Interval parameter="period"/></Annotation></Annotations></Clock>
   </ModelVariables>
   <ModelStructure>
     <Output valueReference="20" dependencies=""/>

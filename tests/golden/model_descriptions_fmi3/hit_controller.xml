@@ -1,6 +1,7 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="hit_controller" instantiationToken="{01bedb36-21b1-346f-69d7-95e0ba624bca}" description="Hit mode of the visual controller at 120 Hz: predict, solve and plan the paddle hit (physics.md §9.4)." generationTool="delta-cosim fmu-kit" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="3.0" modelName="hit_controller" instantiationToken="{973f872d-d536-4a08-80d6-8a11aa82d0d1}" description="Hit mode of the visual controller at 120 Hz: predict, solve and plan the paddle hit (physics.md §9.4)." generationTool="delta-cosim fmu-kit" variableNamingConvention="structured">
   <CoSimulation modelIdentifier="hit_controller" canHandleVariableCommunicationStepSize="true" canGetAndSetFMUState="true" canSerializeFMUState="true" hasEventMode="true" providesIntermediateUpdate="false" canReturnEarlyAfterIntermediateUpdate="false"/>
+  <ScheduledExecution modelIdentifier="hit_controller" canGetAndSetFMUState="false" canSerializeFMUState="false"/>
   <UnitDefinitions>
     <Unit name="px"/>
     <Unit name="m"><BaseUnit m="1"/></Unit>
@@ -52,7 +53,7 @@
     <Float64 name="V_hit" valueReference="48" description="Paddle velocity at the hit x/y/z" causality="output" variability="discrete" initial="calculated" clocks="64" unit="m/s"><Dimension start="3"/></Float64>
     <Float64 name="n_p" valueReference="51" description="Paddle normal at the hit x/y/z" causality="output" variability="discrete" initial="calculated" clocks="64" unit="1"><Dimension start="3"/></Float64>
     <Float64 name="R_d" valueReference="54" description="Paddle attitude at the hit" causality="output" variability="discrete" initial="calculated" clocks="64" unit="1"><Dimension start="3"/><Dimension start="3"/></Float64>
-    <Clock name="clock" valueReference="64" description="The sample clock: each activation is one tick of the model" causality="input" variability="discrete" intervalVariability="constant" intervalDecimal="0.008333333333333333" supportsFraction="true" resolution="120" intervalCounter="1"/>
+    <Clock name="clock" valueReference="64" description="The sample clock: each activation is one tick of the model" causality="input" variability="discrete" intervalVariability="constant" intervalDecimal="0.008333333333333333" supportsFraction="true" resolution="120" intervalCounter="1" priority="0"/>
   </ModelVariables>
   <ModelStructure>
     <Output valueReference="36" dependencies="22 23 24 25 26 27 30 33"/>

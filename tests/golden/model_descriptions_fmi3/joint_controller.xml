@@ -1,6 +1,7 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="joint_controller" instantiationToken="{1a637221-31e0-4c30-2a44-31e3ee05c537}" description="Delta joint controller at 2 kHz: computed-torque feed-forward + PD with saturation (physics.md §7)." generationTool="delta-cosim fmu-kit" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="3.0" modelName="joint_controller" instantiationToken="{188d2e8e-5a18-b9fc-1259-7af00a922403}" description="Delta joint controller at 2 kHz: computed-torque feed-forward + PD with saturation (physics.md §7)." generationTool="delta-cosim fmu-kit" variableNamingConvention="structured">
   <CoSimulation modelIdentifier="joint_controller" canHandleVariableCommunicationStepSize="true" canGetAndSetFMUState="true" canSerializeFMUState="true" hasEventMode="true" providesIntermediateUpdate="false" canReturnEarlyAfterIntermediateUpdate="false"/>
+  <ScheduledExecution modelIdentifier="joint_controller" canGetAndSetFMUState="false" canSerializeFMUState="false"/>
   <UnitDefinitions>
     <Unit name="m"><BaseUnit m="1"/></Unit>
     <Unit name="kg"><BaseUnit kg="1"/></Unit>
@@ -51,7 +52,7 @@
     <Float64 name="P_d" valueReference="35" description="Desired platform position x (segment at t); Desired platform position y; Desired platform position z" causality="output" variability="discrete" initial="calculated" clocks="43" unit="m"><Dimension start="3"/></Float64>
     <Float64 name="theta_d" valueReference="38" description="Desired joint angle 1 = IK(P_d); Desired joint angle 2; Desired joint angle 3" causality="output" variability="discrete" initial="calculated" clocks="43" unit="rad"><Dimension start="3"/></Float64>
     <Boolean name="saturated" valueReference="41" description="Some |tau_i| reached tau_max" causality="output" variability="discrete" initial="calculated" clocks="43"/>
-    <Clock name="clock" valueReference="43" description="The sample clock: each activation is one tick of the model" causality="input" variability="discrete" intervalVariability="constant" intervalDecimal="0.0005" supportsFraction="true" resolution="2000" intervalCounter="1"/>
+    <Clock name="clock" valueReference="43" description="The sample clock: each activation is one tick of the model" causality="input" variability="discrete" intervalVariability="constant" intervalDecimal="0.0005" supportsFraction="true" resolution="2000" intervalCounter="1" priority="0"/>
   </ModelVariables>
   <ModelStructure>
     <Output valueReference="32" dependencies="15 16 17 20 23 26 29"/>

@@ -1,6 +1,7 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="tool_regulator" instantiationToken="{c99df205-1a01-7018-6b4c-27809984ffad}" description="Delta tool regulation at 2 kHz, free (E47) or on a safety sphere (E50-E51, physics.md §10)." generationTool="delta-cosim fmu-kit" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="3.0" modelName="tool_regulator" instantiationToken="{642e9faf-c48d-14c7-ea6b-64c7ddd83fb6}" description="Delta tool regulation at 2 kHz, free (E47) or on a safety sphere (E50-E51, physics.md §10)." generationTool="delta-cosim fmu-kit" variableNamingConvention="structured">
   <CoSimulation modelIdentifier="tool_regulator" canHandleVariableCommunicationStepSize="true" canGetAndSetFMUState="true" canSerializeFMUState="true" hasEventMode="true" providesIntermediateUpdate="false" canReturnEarlyAfterIntermediateUpdate="false"/>
+  <ScheduledExecution modelIdentifier="tool_regulator" canGetAndSetFMUState="false" canSerializeFMUState="false"/>
   <UnitDefinitions>
     <Unit name="m"><BaseUnit m="1"/></Unit>
     <Unit name="kg"><BaseUnit kg="1"/></Unit>
@@ -52,7 +53,7 @@
     <Float64 name="error" valueReference="36" description="Distance |P - x_d| to the target" causality="output" variability="discrete" initial="calculated" clocks="40" unit="m"/>
     <Float64 name="Phi" valueReference="37" description="Surface residual |P - c_S| - rho_S" causality="output" variability="discrete" initial="calculated" clocks="40" unit="m"/>
     <Float64 name="energy" valueReference="38" description="E = dtheta&apos;M dtheta/2 + k_x|P - x_d|^2/2 (E49)" causality="output" variability="discrete" initial="calculated" clocks="40" unit="J"/>
-    <Clock name="clock" valueReference="40" description="The sample clock: each activation is one tick of the model" causality="input" variability="discrete" intervalVariability="constant" intervalDecimal="0.0005" supportsFraction="true" resolution="2000" intervalCounter="1"/>
+    <Clock name="clock" valueReference="40" description="The sample clock: each activation is one tick of the model" causality="input" variability="discrete" intervalVariability="constant" intervalDecimal="0.0005" supportsFraction="true" resolution="2000" intervalCounter="1" priority="0"/>
   </ModelVariables>
   <ModelStructure>
     <Output valueReference="30" dependencies="24 27"/>

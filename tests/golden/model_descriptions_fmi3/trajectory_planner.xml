@@ -1,6 +1,7 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="trajectory_planner" instantiationToken="{4a44c7ea-cef8-d64f-3639-bf03d0bb0d6a}" description="Sinusoidal-jerk trajectory planner with MVS/MAS/MJS saturation (physics.md §5)." generationTool="delta-cosim fmu-kit" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="3.0" modelName="trajectory_planner" instantiationToken="{b234dc3e-d86c-a202-9d6a-619a0b28c043}" description="Sinusoidal-jerk trajectory planner with MVS/MAS/MJS saturation (physics.md §5)." generationTool="delta-cosim fmu-kit" variableNamingConvention="structured">
   <CoSimulation modelIdentifier="trajectory_planner" canHandleVariableCommunicationStepSize="true" canGetAndSetFMUState="true" canSerializeFMUState="true" hasEventMode="true" providesIntermediateUpdate="false" canReturnEarlyAfterIntermediateUpdate="false"/>
+  <ScheduledExecution modelIdentifier="trajectory_planner" canGetAndSetFMUState="false" canSerializeFMUState="false"/>
   <UnitDefinitions>
     <Unit name="m/s"><BaseUnit m="1" s="-1"/></Unit>
     <Unit name="m/s2"><BaseUnit m="1" s="-2"/></Unit>
@@ -33,7 +34,7 @@
     <Boolean name="saturated" valueReference="21" description="Some axis was clamped: p_f is not reached this period" causality="output" variability="discrete" initial="calculated" clocks="30"/>
     <Float64 name="p_ref" valueReference="22" description="Reference position x now (previous segment); Reference position y now; Reference position z now" causality="output" variability="discrete" initial="calculated" clocks="30" unit="m"><Dimension start="3"/></Float64>
     <Float64 name="v_ref" valueReference="25" description="Reference velocity x now (previous segment); Reference velocity y now; Reference velocity z now" causality="output" variability="discrete" initial="calculated" clocks="30" unit="m/s"><Dimension start="3"/></Float64>
-    <Clock name="clock" valueReference="30" description="The sample clock: each activation is one tick of the model" causality="input" variability="discrete" intervalVariability="fixed" supportsFraction="true"><Annotations><Annotation type="org.delta-cosim"><Interval parameter="period"/></Annotation></Annotations></Clock>
+    <Clock name="clock" valueReference="30" description="The sample clock: each activation is one tick of the model" causality="input" variability="discrete" intervalVariability="fixed" supportsFraction="true" priority="0"><Annotations><Annotation type="org.delta-cosim"><Interval parameter="period"/></Annotation></Annotations></Clock>
   </ModelVariables>
   <ModelStructure>
     <Output valueReference="10" dependencies="4 7"/>

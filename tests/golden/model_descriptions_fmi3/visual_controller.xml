@@ -1,6 +1,7 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="visual_controller" instantiationToken="{0ae826bb-bfee-2ae4-7e97-d2ef5f6b50e7}" description="Static/dynamic position-based visual controller with delay compensation (physics.md §6.3-§6.5)." generationTool="delta-cosim fmu-kit" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="3.0" modelName="visual_controller" instantiationToken="{29cd7b2f-917e-d7be-7b6b-8eaaa878927b}" description="Static/dynamic position-based visual controller with delay compensation (physics.md §6.3-§6.5)." generationTool="delta-cosim fmu-kit" variableNamingConvention="structured">
   <CoSimulation modelIdentifier="visual_controller" canHandleVariableCommunicationStepSize="true" canGetAndSetFMUState="true" canSerializeFMUState="true" hasEventMode="true" providesIntermediateUpdate="false" canReturnEarlyAfterIntermediateUpdate="false"/>
+  <ScheduledExecution modelIdentifier="visual_controller" canGetAndSetFMUState="false" canSerializeFMUState="false"/>
   <UnitDefinitions>
     <Unit name="m"><BaseUnit m="1"/></Unit>
     <Unit name="kg"><BaseUnit kg="1"/></Unit>
@@ -76,7 +77,7 @@
     <Int32 name="status" valueReference="64" description="0 waiting, 1 tracking, 2 scaled, 10-14 hold (no estimate, workspace, unreachable, singular, ill-conditioned)" causality="output" variability="discrete" initial="calculated" clocks="71"/>
     <Float64 name="e_hat" valueReference="65" description="Delay-compensated error x, camera frame (0 without an estimate); Delay-compensated error y; Delay-compensated error z" causality="output" variability="discrete" initial="calculated" clocks="71" unit="m"><Dimension start="3"/></Float64>
     <Boolean name="hold" valueReference="68" description="u = 0 this tick (status &gt;= 10)" causality="output" variability="discrete" initial="calculated" clocks="71"/>
-    <Clock name="clock" valueReference="71" description="The sample clock: each activation is one tick of the model" causality="input" variability="discrete" intervalVariability="fixed" supportsFraction="true"><Annotations><Annotation type="org.delta-cosim"><Interval parameter="period"/></Annotation></Annotations></Clock>
+    <Clock name="clock" valueReference="71" description="The sample clock: each activation is one tick of the model" causality="input" variability="discrete" intervalVariability="fixed" supportsFraction="true" priority="0"><Annotations><Annotation type="org.delta-cosim"><Interval parameter="period"/></Annotation></Annotations></Clock>
   </ModelVariables>
   <ModelStructure>
     <Output valueReference="57" dependencies="43 44 45 46 47 48 51 54"/>
