@@ -4,6 +4,7 @@
 the defaults below point at the same places.
 """
 import os
+import zipfile
 from pathlib import Path
 
 import pytest
@@ -13,10 +14,20 @@ FMU_DIR = Path(os.environ.get("FMU_DIR", ROOT / "target" / "fmus"))
 MRSIM = Path(os.environ.get("MRSIM", ROOT / "target" / "release" / "mrsim"))
 
 
+def scheduled_execution_only(fmu):
+    """True for an FMI 3.0 archive without CoSimulation (robot_controller): no master here
+    but mrsim runs Scheduled Execution, so the Co-Simulation tests skip it
+    (test_scheduled_execution.py covers it)."""
+    with zipfile.ZipFile(fmu) as z:
+        xml = z.read("modelDescription.xml").decode()
+    return "<ScheduledExecution " in xml and "<CoSimulation " not in xml
+
+
 def pytest_generate_tests(metafunc):
-    # A test taking `fmu` runs once per packaged FMU, with the FMU's name as its id.
+    # A test taking `fmu` runs once per packaged Co-Simulation FMU, with its name as its id.
     if "fmu" in metafunc.fixturenames:
         fmus = sorted(FMU_DIR.glob("*.fmu")) if FMU_DIR.is_dir() else []
+        fmus = [f for f in fmus if not scheduled_execution_only(f)]
         if not fmus:
             pytest.fail(f"no .fmu files in {FMU_DIR}: run `cargo xtask fmus` first", pytrace=False)
         metafunc.parametrize("fmu", fmus, ids=[p.stem for p in fmus])
@@ -24,6 +35,7 @@ def pytest_generate_tests(metafunc):
     if "fmu3" in metafunc.fixturenames:
         fmi3 = FMU_DIR / "fmi3"
         fmus = sorted(fmi3.glob("*.fmu")) if fmi3.is_dir() else []
+        fmus = [f for f in fmus if not scheduled_execution_only(f)]
         if not fmus:
             pytest.fail(f"no .fmu files in {fmi3}: run `cargo xtask fmus` first", pytrace=False)
         metafunc.parametrize("fmu3", fmus, ids=[p.stem for p in fmus])

@@ -69,5 +69,9 @@ fn model_descriptions_are_byte_identical_to_the_golden_files() {
     check::<tool_regulator::ToolRegulatorFmu>("tool_regulator", f);
     check::<trajectory_planner::TrajectoryPlanner>("trajectory_planner", f);
     check::<visual_controller::VisualControllerFmu>("visual_controller", f);
+    // Scheduled Execution only: no FMI 2.0 description.
+    let id = "robot_controller";
+    let md3 = model_description3::<robot_controller::RobotController>(id);
+    compare(id, "model_descriptions_fmi3", md3, f);
     assert!(failures.is_empty(), "{}", failures.join("\n"));
 }

@@ -147,7 +147,13 @@ fn package(ctx: &Ctx, id: &str, fmu: &Path, fmu3: &Path) -> Result<Sizes> {
         entries3.push((p.fmu_entry3(id), binary.clone()));
         entries.push((p.fmu_entry(id), binary));
     }
-    let packed = fmu_packaging::fmu::package(fmu, id, entries, &LINUX64.built(ctx, id))?;
-    fmu_packaging::fmu::package3(fmu3, id, entries3, &LINUX64.built(ctx, id))?;
+    let so = LINUX64.built(ctx, id);
+    let packed3 = fmu_packaging::fmu::package3(fmu3, id, entries3, &so)?;
+    // A Scheduled Execution-only FMU has no FMI 2.0 interface: its one archive is both.
+    if fmu_packaging::fmu::fmi3_only(&so)? {
+        fs::copy(fmu3, fmu).with_context(|| format!("cannot write {}", ctx.show(fmu)))?;
+        return Ok((sizes, packed3));
+    }
+    let packed = fmu_packaging::fmu::package(fmu, id, entries, &so)?;
     Ok((sizes, packed))
 }

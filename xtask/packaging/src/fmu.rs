@@ -68,6 +68,13 @@ pub fn package3(
         .len())
 }
 
+/// Whether the library offers FMI 3.0 only (Scheduled Execution, no CoSimulation element):
+/// then it has no FMI 2.0 interface, and its FMI 3.0 archive is also its `<name>.fmu`.
+pub fn fmi3_only(linux64_so: &Path) -> Result<bool> {
+    let (xml, _) = exported_texts(linux64_so, "fmu_kit_model_description3")?;
+    Ok(!xml.contains("<CoSimulation ") && xml.contains("<ScheduledExecution "))
+}
+
 /// Calls the text exports of the packaging contract: the model description `xml_symbol`
 /// and the documentation.
 fn exported_texts(so: &Path, xml_symbol: &str) -> Result<(String, String)> {

@@ -145,6 +145,15 @@ fn prepare() -> Result<PathBuf> {
             &so,
         )
         .with_context(|| format!("packaging {} failed", out3.display()))?;
+        // Scheduled Execution only: no FMI 2.0 interface, the FMI 3.0 archive is both.
+        if crate::fmu::fmi3_only(&so)? {
+            // Renamed into place whole, as every archive (module doc).
+            let part = out.with_extension("fmu.part");
+            fs::copy(&out3, &part)
+                .and_then(|_| fs::rename(&part, &out))
+                .with_context(|| format!("cannot write {}", out.display()))?;
+            continue;
+        }
         crate::fmu::package(&out, &c.id, vec![(NATIVE.fmu_entry(&c.id), binary)], &so)
             .with_context(|| format!("packaging {} failed", out.display()))?;
     }
