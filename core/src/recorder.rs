@@ -591,6 +591,7 @@ mod tests {
             ],
             output_dependencies: vec![None; 4],
             parameters: vec![],
+            clocks: vec![],
         };
         System {
             name: "s".into(),

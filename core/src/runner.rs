@@ -592,10 +592,16 @@ impl Runner {
             visits,
             active: Vec::with_capacity(system.components.len()),
             next: vec![0; system.components.len()],
+            // A component with partition clocks steps from tick to tick of its clocks, as a
+            // continuous one from event to event (`Schedule::next_part`).
             period: schedule
                 .period_ticks
                 .iter()
-                .map(|p| p.map(|p| (p, schedule.duration(p))))
+                .zip(&system.components)
+                .map(|(p, c)| {
+                    p.filter(|_| c.clocks.is_empty())
+                        .map(|p| (p, schedule.duration(p)))
+                })
                 .collect(),
             is_active: vec![false; system.components.len()],
             stop: schedule.stop_ticks,
@@ -1345,6 +1351,7 @@ mod tests {
                     .collect(),
                 output_dependencies: s.deps,
                 parameters: vec![],
+                clocks: vec![],
             });
             units.push(Box::new(Mock {
                 name: s.name.into(),

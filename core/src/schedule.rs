@@ -239,8 +239,20 @@ impl Schedule {
                 Rate::Continuous => None,
             });
         }
+        // The grids of each periodic component: its period, or its partition clocks'.
+        let mut clock_ticks: Vec<Vec<u64>> = Vec::with_capacity(period_ticks.len());
+        for (c, p) in system.components.iter().zip(&period_ticks) {
+            clock_ticks.push(match (p, c.clocks.is_empty()) {
+                (Some(_), false) => c
+                    .clocks
+                    .iter()
+                    .map(|&x| ticks_of(x, tick, &c.name))
+                    .collect::<Result<_, _>>()?,
+                (p, _) => p.iter().copied().collect(),
+            });
+        }
         let mut hyper: Option<u64> = None;
-        for p in period_ticks.iter().flatten() {
+        for p in clock_ticks.iter().flatten() {
             hyper = Some(match hyper {
                 None => *p,
                 // The gcd of two u64 is at most the larger one, so it fits in u64.
@@ -259,7 +271,8 @@ impl Schedule {
             None => None,
         };
 
-        let (grids, at_stop) = participation(system, &period_ticks, output_ticks, algorithm);
+        let (grids, at_stop) =
+            participation(system, &period_ticks, &clock_ticks, output_ticks, algorithm);
         let mut all_grids: Vec<u64> = grids.iter().flatten().copied().collect();
         all_grids.push(output_ticks);
         all_grids.sort_unstable();
@@ -430,9 +443,19 @@ impl Schedule {
 fn participation(
     system: &System,
     period_ticks: &[Option<u64>],
+    clock_ticks: &[Vec<u64>],
     output_ticks: u64,
     algorithm: Algorithm,
 ) -> (Vec<Vec<u64>>, Vec<bool>) {
+    // A grid that is a multiple of another adds no point.
+    let minimal = |mut g: Vec<u64>| -> Vec<u64> {
+        g.sort_unstable();
+        g.dedup();
+        g.iter()
+            .copied()
+            .filter(|&x| !g.iter().any(|&y| y < x && x.is_multiple_of(y)))
+            .collect()
+    };
     let n = system.components.len();
     let base = period_ticks
         .iter()
@@ -459,9 +482,9 @@ fn participation(
     let mut cluster_grids: Vec<Vec<u64>> = vec![vec![output_ticks]; n];
     for c in &system.connections {
         for (cont, other) in [(c.from.0, c.to.0), (c.to.0, c.from.0)] {
-            if let (None, Some(p)) = (period_ticks[cont], period_ticks[other]) {
+            if let (None, Some(_)) = (period_ticks[cont], period_ticks[other]) {
                 let r = root(&mut parent, cont);
-                cluster_grids[r].push(p);
+                cluster_grids[r].extend(&clock_ticks[other]);
             }
         }
     }
@@ -469,8 +492,8 @@ fn participation(
     let mut at_stop = Vec::with_capacity(n);
     for (i, period) in period_ticks.iter().enumerate() {
         match (*period, algorithm) {
-            (Some(p), _) => {
-                grids.push(vec![p]);
+            (Some(_), _) => {
+                grids.push(minimal(clock_ticks[i].clone()));
                 at_stop.push(false);
             }
             (None, Algorithm::Jacobi) => {
@@ -479,16 +502,7 @@ fn participation(
             }
             (None, Algorithm::SampleHold) => {
                 let r = root(&mut parent, i);
-                let mut g = cluster_grids[r].clone();
-                g.sort_unstable();
-                g.dedup();
-                // A grid that is a multiple of another adds no point.
-                let kept: Vec<u64> = g
-                    .iter()
-                    .copied()
-                    .filter(|&x| !g.iter().any(|&y| y < x && x.is_multiple_of(y)))
-                    .collect();
-                grids.push(kept);
+                grids.push(minimal(cluster_grids[r].clone()));
                 at_stop.push(true);
             }
         }
@@ -756,6 +770,7 @@ mod tests {
             outputs: vec![port("y", 2)],
             output_dependencies: vec![deps],
             parameters: vec![],
+            clocks: vec![],
         }
     }
 
@@ -814,6 +829,26 @@ mod tests {
         let ev = s.events(1000);
         assert_eq!(ev.len(), 52);
         assert_eq!(ev[0], (0, vec![0, 1]));
+    }
+
+    /// A Scheduled Execution component (rate = the gcd of its clocks) takes part at its clocks'
+    /// ticks only, and so does the continuous plant beside it: the instants of the two
+    /// Co-Simulation components it replaces, not every 1/6000 s.
+    #[test]
+    fn partition_clocks_make_the_union_of_their_grids() {
+        let mut se = comp("controller", Rate::Periodic(r(1, 6000)), None);
+        se.clocks = vec![r(1, 120), r(1, 2000)];
+        let plant = comp("plant", Rate::Continuous, Some(vec![]));
+        let sys = system(vec![plant, se], &[(0, 1), (1, 0)]);
+        let s = Schedule::new(&sys, r(1, 40), Rational::integer(1), Algorithm::SampleHold).unwrap();
+        assert_eq!((s.tick, s.period_ticks[1]), (r(1, 6000), Some(1)));
+        assert_eq!(s.hyperperiod_ticks, Some(150));
+        for c in 0..2 {
+            assert!(s.takes_part(c, 3) && s.takes_part(c, 50) && !s.takes_part(c, 1));
+        }
+        assert_eq!(s.next_part(1, 48), 50);
+        // One hyperperiod: 50 joint + 3 visual instants, coinciding only at 0.
+        assert_eq!(s.events(150).len(), 52);
     }
 
     #[test]
@@ -1032,6 +1067,7 @@ mod tests {
             outputs: vec![port("segment", 2), port("p_ref", 3)],
             output_dependencies: vec![Some(vec![0]), Some(vec![])],
             parameters: vec![],
+            clocks: vec![],
         };
         let joint = comp("joint", Rate::Periodic(r(1, 2000)), Some(vec![0]));
         let mut sys = system(vec![joint, vc, planner], &[]);

@@ -123,6 +123,10 @@ pub struct Component {
     pub output_dependencies: Vec<Option<Vec<usize>>>,
     /// Parameter values to set before initialisation: (port, value). Overrides FMU start values.
     pub parameters: Vec<(Port, Value)>,
+    /// FMI 3.0 Scheduled Execution: the intervals of its partition clocks, s (each a multiple
+    /// of `rate`, the gcd). It then takes part at the ticks of each clock only, not at every
+    /// multiple of its rate. Empty for every other component.
+    pub clocks: Vec<Rational>,
 }
 
 /// output `(component, output index)` -> input `(component, input index)`.

@@ -588,6 +588,7 @@ fn resolve(
             outputs: outputs.iter().map(|&i| port(md, i)).collect(),
             output_dependencies,
             parameters: Vec::new(),
+            clocks: Vec::new(),
         });
         infos.push(ComponentInfo {
             name: sc.name.clone(),
@@ -818,6 +819,10 @@ fn resolve(
             component_rate(file, &ssd.components[ci], &fmus[ci], &list)?;
         components[ci].rate = rate;
         infos[ci].rate_source = source;
+        // Scheduled Execution: the unit is stepped at its partitions' ticks only.
+        if fmus[ci].model.fmi3.as_ref().is_some_and(|d| d.scheduled) {
+            components[ci].clocks = intervals.clone();
+        }
         infos[ci].clock_intervals = intervals;
         components[ci].parameters = list
             .into_iter()
@@ -1146,7 +1151,26 @@ fn component_rate(
             .iter()
             .map(|c| format!("`{}` {}", c.name, c.source))
             .collect();
-        let source = format!("FMI 3.0 clock {}", clocks.join(", "));
+        let source = if d.scheduled {
+            let parts: Vec<String> = d
+                .clocks
+                .iter()
+                .map(|c| {
+                    format!(
+                        "`{}` {} priority {}",
+                        c.name,
+                        c.source,
+                        c.priority.unwrap_or(0)
+                    )
+                })
+                .collect();
+            format!(
+                "FMI 3.0 Scheduled Execution, model partitions {}; activated at each one's ticks",
+                parts.join(", ")
+            )
+        } else {
+            format!("FMI 3.0 clock {}", clocks.join(", "))
+        };
         if let Some((q, from)) = explicit
             && q != p
         {

@@ -921,6 +921,7 @@ mod tests {
             outputs: vec![],
             output_dependencies: vec![],
             parameters: vec![],
+            clocks: vec![],
         });
         let mut fast = sys.components[0].clone();
         fast.rate = Rate::Periodic(Rational::new(1, 2000).unwrap());
@@ -1026,6 +1027,7 @@ mod tests {
             outputs: vec![port("y", 1, VarType::Real)],
             output_dependencies: vec![Some(vec![])],
             parameters: vec![],
+            clocks: vec![],
         };
         let system = System {
             name: "lags".into(),

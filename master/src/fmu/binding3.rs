@@ -81,7 +81,16 @@ functions!(
     fmi3SetClock: fmi3SetClockTYPE,
     fmi3GetIntervalFraction: fmi3GetIntervalFractionTYPE,
     fmi3GetIntervalDecimal: fmi3GetIntervalDecimalTYPE,
+    fmi3InstantiateScheduledExecution: fmi3InstantiateScheduledExecutionTYPE,
+    fmi3ActivateModelPartition: fmi3ActivateModelPartitionTYPE,
 );
+
+/// clockUpdate of Scheduled Execution: mrsim activates only time-based input clocks, which
+/// never call it (FMI 3.0 §5.2.1: output and triggered clocks do).
+unsafe extern "C" fn mrsim_clock_update(_env: sys::fmi3InstanceEnvironment) {}
+/// lockPreemption / unlockPreemption: mrsim activates one partition at a time, in one thread,
+/// so there is nothing to lock.
+unsafe extern "C" fn mrsim_no_preemption() {}
 
 /// A loaded FMI 3.0 library with its functions.
 pub struct Library3 {
@@ -210,6 +219,11 @@ pub struct Fmi3Unit {
     from_fmu: Vec<(usize, u32, bool)>,
     /// Communication points passed (0 at the start).
     point: i64,
+    /// Scheduled Execution (FMI 3.0 §5): the clocks in activation order at one instant
+    /// (priority, then file order), as indices into `clocks`; `None` for Co-Simulation.
+    partitions: Option<Vec<usize>>,
+    /// The start time, s: activation times are start + n * rate, rounded once.
+    start: f64,
     /// The next point's Event Mode is still to be entered.
     pending: bool,
     /// Per clock: active in the current Event Mode.
@@ -245,6 +259,24 @@ impl Fmi3Unit {
             .ok_or_else(|| inst_err("the FMU's library is not loaded".into()))?;
         let d = fmi3(fmu);
         let event_mode = d.event_mode_used();
+        if d.scheduled {
+            for (name, present) in [
+                (
+                    "fmi3InstantiateScheduledExecution",
+                    lib.fns.fmi3InstantiateScheduledExecution.is_some(),
+                ),
+                (
+                    "fmi3ActivateModelPartition",
+                    lib.fns.fmi3ActivateModelPartition.is_some(),
+                ),
+            ] {
+                if !present {
+                    return Err(inst_err(format!(
+                        "the FMU offers Scheduled Execution only, but does not export {name}"
+                    )));
+                }
+            }
+        }
         if event_mode {
             let f = &lib.fns;
             for (name, present) in [
@@ -276,23 +308,46 @@ impl Fmi3Unit {
         let res = cstr("resource path", &res)?;
         let env = Box::into_raw(Box::new(Env::new(component, verbose)));
         let slot = crate::guard::register_component(component);
-        // SAFETY: the strings live in the unit; `env` until after fmi3FreeInstance.
-        let inst = crate::guard::in_call(slot, "fmi3InstantiateCoSimulation", 0.0, || unsafe {
-            (lib.fns.fmi3InstantiateCoSimulation)(
-                name.as_ptr(),
-                token.as_ptr(),
-                res.as_ptr(),
-                false,
-                verbose,
-                event_mode,
-                false,
-                std::ptr::null(),
-                0,
-                env.cast(),
-                Some(mrsim_fmu3_log),
-                None,
-            )
-        });
+        let instantiate = if d.scheduled {
+            "fmi3InstantiateScheduledExecution"
+        } else {
+            "fmi3InstantiateCoSimulation"
+        };
+        let inst = match lib.fns.fmi3InstantiateScheduledExecution {
+            // SAFETY: the strings live in the unit; `env` until after fmi3FreeInstance; the
+            // callbacks are plain functions.
+            Some(f) if d.scheduled => crate::guard::in_call(slot, instantiate, 0.0, || unsafe {
+                f(
+                    name.as_ptr(),
+                    token.as_ptr(),
+                    res.as_ptr(),
+                    false,
+                    verbose,
+                    env.cast(),
+                    Some(mrsim_fmu3_log),
+                    Some(mrsim_clock_update),
+                    Some(mrsim_no_preemption),
+                    Some(mrsim_no_preemption),
+                )
+            }),
+            // SAFETY: as above.
+            _ => crate::guard::in_call(slot, instantiate, 0.0, || unsafe {
+                (lib.fns.fmi3InstantiateCoSimulation)(
+                    name.as_ptr(),
+                    token.as_ptr(),
+                    res.as_ptr(),
+                    false,
+                    verbose,
+                    event_mode,
+                    false,
+                    std::ptr::null(),
+                    0,
+                    env.cast(),
+                    Some(mrsim_fmu3_log),
+                    None,
+                )
+            }),
+        };
         if inst.is_null() {
             // SAFETY: no instance, so the FMU keeps no pointer to `env`.
             let env = unsafe { Box::from_raw(env) };
@@ -303,10 +358,8 @@ impl Fmi3Unit {
                 .and_then(|mut l| l.take())
                 .map(|s| s.text);
             return Err(inst_err(match said {
-                Some(m) => format!("fmi3InstantiateCoSimulation returned NULL: {m}"),
-                None => {
-                    "fmi3InstantiateCoSimulation returned NULL (the FMU logged no reason)".into()
-                }
+                Some(m) => format!("{instantiate} returned NULL: {m}"),
+                None => format!("{instantiate} returned NULL (the FMU logged no reason)"),
             }));
         }
         let mut d = d.clone();
@@ -329,8 +382,15 @@ impl Fmi3Unit {
             .filter(|(_, c)| c.parameter.is_some())
             .map(|(k, c)| (k, c.vr, c.supports_fraction))
             .collect();
+        let partitions = d.scheduled.then(|| {
+            let mut order: Vec<usize> = (0..d.clocks.len()).collect();
+            order.sort_by_key(|&k| (d.clocks[k].priority.unwrap_or(u32::MAX), k));
+            order
+        });
         Ok(Self {
             inst,
+            partitions,
+            start: 0.0,
             fns: lib.fns,
             mode: Mode::Instantiated,
             time: 0.0,
@@ -400,9 +460,56 @@ impl Fmi3Unit {
                 "not called: this instance returned fmi3Error earlier".into(),
             ));
         }
-        if self.pending && function != "fmi3Terminate" {
+        if self.pending && self.partitions.is_some() {
+            // Scheduled Execution: the inputs are set first, the partitions run before the
+            // first read (or the time moves on).
+            if function.starts_with("fmi3Get") || function == "fmi3DoStep" {
+                self.pending = false;
+                self.activate_due()?;
+            }
+        } else if self.pending && function != "fmi3Terminate" {
             self.pending = false;
             self.enter_event()?;
+        }
+        Ok(())
+    }
+
+    /// Scheduled Execution: fmi3ActivateModelPartition for each clock due at the current
+    /// point, in priority order, at its exact time (start + n * rate, rounded once).
+    fn activate_due(&mut self) -> Result<(), UnitError> {
+        const F: &str = "fmi3ActivateModelPartition";
+        let (Some(order), Some(p)) = (self.partitions.clone(), self.period) else {
+            return Ok(());
+        };
+        let f = self
+            .fns
+            .fmi3ActivateModelPartition
+            .ok_or_else(|| self.missing(F))?;
+        let Some(now) = p.checked_mul(Rational::integer(self.point)) else {
+            return Err(self.error(
+                F,
+                Status::Import,
+                format!(
+                    "not called: point {} overflows the clock rate {p} s",
+                    self.point
+                ),
+            ));
+        };
+        let t = self.start + now.to_f64();
+        for k in order {
+            let (vr, interval, shift) = self.clocks[k];
+            let due = now
+                .checked_sub(shift)
+                .filter(|d| d.num() >= 0)
+                .and_then(|d| d.ratio_integer(interval))
+                .is_some();
+            if !due {
+                continue;
+            }
+            let (slot, inst) = (self.slot, self.inst);
+            // SAFETY: `inst` is live.
+            let s = crate::guard::in_call(slot, F, t, || unsafe { f(inst, vr, t) });
+            self.check(F, s)?;
         }
         Ok(())
     }
@@ -860,6 +967,7 @@ impl Unit for Fmi3Unit {
         const F: &str = "fmi3EnterInitializationMode";
         self.usable(F)?;
         self.time = start;
+        self.start = start;
         let (slot, inst, f) = (self.slot, self.inst, self.fns.fmi3EnterInitializationMode);
         // SAFETY: `inst` is live.
         let s = crate::guard::in_call(slot, F, start, || unsafe {
@@ -888,7 +996,9 @@ impl Unit for Fmi3Unit {
             self.mode = Mode::Event { updated: false };
             self.enter_event()?;
         } else {
+            // Scheduled Execution: Clock Activation Mode, the start's partitions pending.
             self.mode = Mode::Step;
+            self.pending = self.partitions.is_some();
         }
         Ok(())
     }
@@ -1189,6 +1299,15 @@ impl Unit for Fmi3Unit {
             ));
         }
         self.time = t;
+        if let (Some(_), Some(p)) = (&self.partitions, self.period) {
+            // Scheduled Execution has no fmi3DoStep: the next point's partitions are pending.
+            // The runner steps it from tick to tick of its clocks, so the point (in clock-rate
+            // units) is recovered from the end time, which is exact to far below one unit.
+            self.time = t + h;
+            self.point = ((self.time - self.start) / p.to_f64()).round() as i64;
+            self.pending = true;
+            return Ok(Stepped::Done);
+        }
         if matches!(self.mode, Mode::Event { .. })
             && let Some(end) = self.leave_event(t)?
         {

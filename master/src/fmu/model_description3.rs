@@ -157,6 +157,8 @@ pub struct Clock3 {
     pub parameter: Option<usize>,
     /// supportsFraction: fmi3GetIntervalFraction may be called.
     pub supports_fraction: bool,
+    /// priority (FMI 3.0 §2.4.7.5: required for Scheduled Execution; smaller first).
+    pub priority: Option<u32>,
 }
 
 /// An array variable, for whole-array connections.
@@ -185,6 +187,10 @@ pub struct Fmi3Description {
     pub has_event_mode: bool,
     /// CoSimulation canSerializeFMUState.
     pub can_serialize_fmu_state: bool,
+    /// The FMU offers Scheduled Execution only (no CoSimulation element): mrsim instantiates
+    /// it with fmi3InstantiateScheduledExecution and activates its model partitions (FMI 3.0
+    /// §5). An FMU that offers both is run as Co-Simulation.
+    pub scheduled: bool,
 }
 
 impl Fmi3Description {
@@ -237,7 +243,7 @@ mod raw {
         #[serde(rename = "ModelExchange", default)]
         pub model_exchange: Vec<Ignored>,
         #[serde(rename = "ScheduledExecution", default)]
-        pub scheduled_execution: Vec<Ignored>,
+        pub scheduled_execution: Vec<Cs>,
         #[serde(rename = "UnitDefinitions")]
         pub unit_definitions: Option<UnitDefinitions>,
         #[serde(rename = "TypeDefinitions")]
@@ -410,6 +416,8 @@ mod raw {
         pub shift_counter: Option<String>,
         #[serde(rename = "@supportsFraction")]
         pub supports_fraction: Option<String>,
+        #[serde(rename = "@priority")]
+        pub priority: Option<String>,
         #[serde(rename = "Dimension", default)]
         pub dimensions: Vec<Dimension>,
         /// A variable's `<Annotations>` (a Clock's may name its interval parameter).
@@ -535,21 +543,30 @@ pub(crate) fn parse(
     let guid = raw
         .instantiation_token
         .ok_or_else(|| cx.err(root, "attribute instantiationToken is missing"))?;
-    let Some(cs) = raw.co_simulation.into_iter().next() else {
-        let what = match (
-            raw.model_exchange.is_empty(),
-            raw.scheduled_execution.is_empty(),
-        ) {
-            (false, _) => "a Model Exchange-only FMU (no CoSimulation element)",
-            (true, false) => "a Scheduled Execution-only FMU (no CoSimulation element)",
-            (true, true) => "no CoSimulation element",
+    // Co-Simulation when offered, else Scheduled Execution (FMI 3.0 §5).
+    let scheduled = raw.co_simulation.is_empty() && !raw.scheduled_execution.is_empty();
+    let Some(cs) = raw
+        .co_simulation
+        .into_iter()
+        .next()
+        .or_else(|| raw.scheduled_execution.into_iter().next())
+    else {
+        let what = match raw.model_exchange.is_empty() {
+            false => "a Model Exchange-only FMU (no CoSimulation element)",
+            true => "no CoSimulation element",
         };
         return Err(cx.err(
             root,
-            format!("{what}: mrsim runs FMI 3.0 Co-Simulation FMUs only"),
+            format!(
+                "{what}: mrsim runs FMI 3.0 Co-Simulation FMUs only, and Scheduled Execution ones (no ScheduledExecution element either)"
+            ),
         ));
     };
-    let e = "CoSimulation";
+    let e = if scheduled {
+        "ScheduledExecution"
+    } else {
+        "CoSimulation"
+    };
     let model_identifier = cs
         .model_identifier
         .clone()
@@ -561,16 +578,18 @@ pub(crate) fn parse(
             format!("modelIdentifier `{model_identifier}` is not a plain file name"),
         ));
     }
-    let has_event_mode = cx.flag(e, "hasEventMode", &cs.has_event_mode)?;
+    let has_event_mode = !scheduled && cx.flag(e, "hasEventMode", &cs.has_event_mode)?;
     let can_serialize_fmu_state =
         cx.flag(e, "canSerializeFMUState", &cs.can_serialize_fmu_state)?;
     let co_simulation = CoSimulation {
         model_identifier,
-        can_handle_variable_communication_step_size: cx.flag(
-            e,
-            "canHandleVariableCommunicationStepSize",
-            &cs.can_handle_variable_communication_step_size,
-        )?,
+        // Scheduled Execution has no steps: time moves with the activations.
+        can_handle_variable_communication_step_size: scheduled
+            || cx.flag(
+                e,
+                "canHandleVariableCommunicationStepSize",
+                &cs.can_handle_variable_communication_step_size,
+            )?,
         can_get_and_set_fmu_state: cx.flag(
             e,
             "canGetAndSetFMUState",
@@ -902,7 +921,34 @@ pub(crate) fn parse(
     }
     // ModelStructure/Output: value references -> flattened indices. Dependencies on clocks
     // are dropped (mrsim activates clocks itself, module doc).
-    let event_mode = has_event_mode && !clocks.is_empty();
+    // Scheduled Execution: outputs are read after the activation, live like Event Mode's.
+    let event_mode = (has_event_mode || scheduled) && !clocks.is_empty();
+    if scheduled {
+        if clocks.is_empty() {
+            return Err(cx.err(
+                "ScheduledExecution",
+                "the FMU has no input clock, so no model partition to activate",
+            ));
+        }
+        if let Some(c) = clocks.iter().find(|c| c.priority.is_none()) {
+            return Err(cx.err(
+                format!("Clock {}", c.name),
+                "attribute priority is missing (FMI 3.0 §2.4.7.5: required for Scheduled Execution)",
+            ));
+        }
+        if let Some(c) = clocks.iter().find(|c| c.shift.num() != 0) {
+            return Err(cx.err(
+                format!("Clock {}", c.name),
+                "a shifted clock: mrsim's Scheduled Execution activates clocks from the start time",
+            ));
+        }
+        if let Some(c) = clocks.iter().find(|c| c.parameter.is_some()) {
+            return Err(cx.err(
+                format!("Clock {}", c.name),
+                "a fixed clock whose interval a parameter sets: mrsim's Scheduled Execution activates clocks of constant interval only",
+            ));
+        }
+    }
     let elements_of = |vi: usize| {
         let n = variables[vi].len();
         let first = first_of[vi];
@@ -997,6 +1043,7 @@ pub(crate) fn parse(
             clocks,
             has_event_mode,
             can_serialize_fmu_state,
+            scheduled,
         })),
     })
 }
@@ -1044,6 +1091,14 @@ fn clock(
     let shift_counter = pick(&a.shift_counter, |b| &b.shift_counter);
     let supports_fraction = pick(&a.supports_fraction, |b| &b.supports_fraction)
         .is_some_and(|t| matches!(t.trim(), "true" | "1"));
+    let priority = match v.priority.as_deref() {
+        None => None,
+        Some(t) => Some(
+            t.trim()
+                .parse::<u32>()
+                .map_err(|_| cx.err(el, format!("priority=\"{t}\" is not an unsigned integer")))?,
+        ),
+    };
     // The parameter this FMU names as setting the clock's interval, if any.
     let parameter = v
         .annotations
@@ -1134,6 +1189,7 @@ fn clock(
                             source: String::new(),
                             parameter: None,
                             supports_fraction,
+                            priority,
                         },
                         Some(name.clone()),
                     )));
@@ -1182,6 +1238,7 @@ fn clock(
             source,
             parameter: None,
             supports_fraction,
+            priority,
         },
         None,
     )))

@@ -1,0 +1,286 @@
+//! Issue #22: FMI 3.0 Scheduled Execution in `mrsim run`.
+//!
+//! - robotenis_se.ssp (the controller chain as ONE Scheduled Execution FMU, robot_controller,
+//!   with two model partitions) reproduces robotenis.ssp (the chain of five Co-Simulation
+//!   FMUs): every common column equal to 1e-12.
+//! - What the FMU refuses (a tick off its clock's grid, partitions out of priority order, an
+//!   unknown clock) is one error line and exit 1.
+
+use std::collections::HashMap;
+use std::io::{Read, Write};
+use std::path::{Path, PathBuf};
+use std::process::{Command, Output};
+
+fn mrsim(args: &[&str], dir: &Path) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_mrsim"))
+        .args(args)
+        .current_dir(dir)
+        .output()
+        .expect("run mrsim")
+}
+
+fn error_line(o: &Output) -> String {
+    let err = String::from_utf8_lossy(&o.stderr);
+    let lines: Vec<&str> = err
+        .lines()
+        .filter(|l| l.starts_with("mrsim: error: "))
+        .collect();
+    assert_eq!(lines.len(), 1, "one error line: {err}");
+    lines[0].to_string()
+}
+
+/// A CSV of `mrsim run`: column name -> values, and the time column.
+fn read_csv(path: &Path) -> (Vec<String>, HashMap<String, Vec<f64>>) {
+    let text = std::fs::read_to_string(path).expect("read the CSV");
+    let mut lines = text.lines();
+    let header: Vec<String> = lines
+        .next()
+        .expect("a header")
+        .split(',')
+        .map(|s| s.trim_matches('"').to_string())
+        .collect();
+    let mut cols: HashMap<String, Vec<f64>> = HashMap::new();
+    for line in lines {
+        for (name, cell) in header.iter().zip(line.split(',')) {
+            let x: f64 = cell.parse().unwrap_or(f64::NAN);
+            cols.entry(name.clone()).or_default().push(x);
+        }
+    }
+    (header, cols)
+}
+
+/// The Co-Simulation column a Scheduled Execution column stands for: `controller.<c>.<v>` is
+/// component c's v in robotenis.ssd; the plant's and the ball's keep their names.
+fn cs_name(se: &str) -> String {
+    se.strip_prefix("controller.").unwrap_or(se).to_string()
+}
+
+#[test]
+fn robotenis_se_reproduces_the_co_simulation_chain() {
+    let dir = tempfile::tempdir().expect("temp dir");
+    let cs = fmu_packaging::testing::system("robotenis");
+    let se = fmu_packaging::testing::system("robotenis_se");
+    for (ssp, out) in [(&cs, "cs.csv"), (&se, "se.csv")] {
+        let o = mrsim(
+            &[
+                "run",
+                &ssp.to_string_lossy(),
+                "--stop",
+                "3",
+                "--output-interval",
+                "1/2000",
+                "--out",
+                out,
+            ],
+            dir.path(),
+        );
+        assert!(
+            o.status.success(),
+            "{}: {}",
+            ssp.display(),
+            String::from_utf8_lossy(&o.stderr)
+        );
+    }
+    let (_, a) = read_csv(&dir.path().join("cs.csv"));
+    let (header, b) = read_csv(&dir.path().join("se.csv"));
+    assert_eq!(a["time"], b["time"], "the same sample times");
+    let mut worst = (0.0f64, String::from("(all equal)"));
+    let mut compared = Vec::new();
+    for name in header.iter().filter(|n| *n != "time") {
+        let Some(x) = a.get(&cs_name(name)) else {
+            continue;
+        };
+        compared.push(name.clone());
+        for (i, (p, q)) in x.iter().zip(&b[name]).enumerate() {
+            let d = if p.is_nan() && q.is_nan() {
+                0.0
+            } else {
+                (p - q).abs()
+            };
+            let d = if d.is_nan() { f64::INFINITY } else { d };
+            if d > worst.0 {
+                worst = (
+                    d,
+                    format!("{name} at t = {} s (CS {p:e}, SE {q:e})", a["time"][i]),
+                );
+            }
+        }
+    }
+    println!(
+        "robotenis_se vs robotenis, 0..3 s every 1/2000 s: {} common columns x {} rows; \
+         largest difference {:e} ({})",
+        compared.len(),
+        a["time"].len(),
+        worst.0,
+        worst.1
+    );
+    // The plant, the ball and every controller output of the chain are compared.
+    for must in [
+        "delta.theta[1]",
+        "delta.P[3]",
+        "ball.p[1]",
+        "controller.joint_controller.tau[1]",
+        "controller.planner.a_m[2]",
+        "controller.visual_controller.p_f[3]",
+        "controller.camera.u",
+        "controller.encoders.theta_m[3]",
+    ] {
+        assert!(compared.iter().any(|c| c == must), "{must} compared");
+    }
+    assert!(
+        worst.0 <= 1e-12,
+        "SE differs from CS by {:e}: {}",
+        worst.0,
+        worst.1
+    );
+}
+
+/// robot_controller.fmu with its modelDescription.xml changed by `edit`, in `dir`.
+fn edited_controller(dir: &Path, edit: impl Fn(&str) -> String) -> PathBuf {
+    let src = fmu_packaging::testing::fmu3("robot_controller");
+    let mut zin = zip::ZipArchive::new(std::fs::File::open(&src).expect("open")).expect("zip");
+    let out = dir.join("robot_controller.fmu");
+    let mut zout = zip::ZipWriter::new(std::fs::File::create(&out).expect("create"));
+    for i in 0..zin.len() {
+        let mut entry = zin.by_index(i).expect("entry");
+        let name = entry.name().to_string();
+        let mut bytes = Vec::new();
+        entry.read_to_end(&mut bytes).expect("read entry");
+        if name == "modelDescription.xml" {
+            let xml = String::from_utf8(bytes).expect("utf-8");
+            let changed = edit(&xml);
+            assert_ne!(changed, xml, "the edit changes the description");
+            bytes = changed.into_bytes();
+        }
+        zout.start_file(name, zip::write::SimpleFileOptions::default())
+            .expect("start entry");
+        zout.write_all(&bytes).expect("write entry");
+    }
+    zout.finish().expect("finish zip");
+    out
+}
+
+/// The `<Clock .../>` line named `name` of `xml`.
+fn clock_line<'a>(xml: &'a str, name: &str) -> &'a str {
+    xml.lines()
+        .find(|l| l.contains("<Clock ") && l.contains(&format!("name=\"{name}\"")))
+        .unwrap_or_else(|| panic!("clock {name} in the description"))
+}
+
+fn run_fails(fmu: &Path, dir: &Path, parts: &[&str]) {
+    let o = mrsim(
+        &[
+            "run",
+            &fmu.to_string_lossy(),
+            "--stop",
+            "0.05",
+            "--out",
+            "r.csv",
+        ],
+        dir,
+    );
+    let line = error_line(&o);
+    println!("{line}");
+    assert_eq!(o.status.code(), Some(1), "{line}");
+    for p in parts {
+        assert!(line.contains(p), "`{p}` not in: {line}");
+    }
+}
+
+#[test]
+fn the_controller_alone_runs_with_its_inputs_at_their_start_values() {
+    let dir = tempfile::tempdir().expect("temp dir");
+    let fmu = fmu_packaging::testing::fmu3("robot_controller");
+    let o = mrsim(
+        &[
+            "run",
+            &fmu.to_string_lossy(),
+            "--stop",
+            "0.05",
+            "--out",
+            "r.csv",
+        ],
+        dir.path(),
+    );
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let (_, cols) = read_csv(&dir.path().join("r.csv"));
+    // Frames are released at 1/120 s: by 0.05 s frame 6 - r = 4 (latency 2).
+    assert_eq!(cols["robot_controller.camera.frame"].last(), Some(&4.0));
+}
+
+#[test]
+fn a_tick_off_the_clocks_grid_is_refused_by_the_fmu() {
+    let dir = tempfile::tempdir().expect("temp dir");
+    // mrsim is told the joint clock ticks every 1/3000 s; the FMU's ticks are 1/2000 s apart.
+    let fmu = edited_controller(dir.path(), |xml| {
+        let line = clock_line(xml, "joint_clock");
+        let wrong = line
+            .replace(
+                r#"intervalDecimal="0.0005""#,
+                r#"intervalDecimal="0.0003333333333333333""#,
+            )
+            .replace(r#"resolution="2000""#, r#"resolution="3000""#);
+        xml.replace(line, &wrong)
+    });
+    run_fails(
+        &fmu,
+        dir.path(),
+        &[
+            "component `robot_controller`",
+            "fmi3ActivateModelPartition",
+            "not a tick of clock joint_clock",
+            "interval 1/2000 s",
+        ],
+    );
+}
+
+#[test]
+fn partitions_activated_out_of_priority_order_are_refused() {
+    let dir = tempfile::tempdir().expect("temp dir");
+    // The description swaps the priorities, so mrsim runs the joint partition first at t = 0.
+    let fmu = edited_controller(dir.path(), |xml| {
+        let (v, j) = (
+            clock_line(xml, "visual_clock"),
+            clock_line(xml, "joint_clock"),
+        );
+        let v2 = v.replace(r#"priority="0""#, r#"priority="1""#);
+        let j2 = j.replace(r#"priority="1""#, r#"priority="0""#);
+        xml.replace(v, &v2).replace(j, &j2)
+    });
+    run_fails(
+        &fmu,
+        dir.path(),
+        &[
+            "fmi3ActivateModelPartition",
+            "clock visual_clock (priority 0)",
+            "after clock joint_clock (priority 1) at the same instant",
+        ],
+    );
+}
+
+#[test]
+fn an_unknown_clock_is_refused() {
+    let dir = tempfile::tempdir().expect("temp dir");
+    // The joint clock's value reference, everywhere, becomes one the binary does not have.
+    let fmu = edited_controller(dir.path(), |xml| {
+        let line = clock_line(xml, "joint_clock");
+        let vr = line
+            .split("valueReference=\"")
+            .nth(1)
+            .and_then(|s| s.split('"').next())
+            .expect("a valueReference");
+        xml.replace(
+            &format!("valueReference=\"{vr}\""),
+            "valueReference=\"9999\"",
+        )
+        .replace(&format!("clocks=\"{vr}\""), "clocks=\"9999\"")
+    });
+    run_fails(
+        &fmu,
+        dir.path(),
+        &[
+            "fmi3ActivateModelPartition",
+            "value reference 9999 is not an input clock of this FMU",
+        ],
+    );
+}
