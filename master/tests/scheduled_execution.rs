@@ -284,3 +284,73 @@ fn an_unknown_clock_is_refused() {
         ],
     );
 }
+
+/// fmus/systems/robotenis_se.ssd with each component's source an absolute path: the plant
+/// from its FMI 3.0 Co-Simulation archive, the ball FMI 2.0, the controller Scheduled
+/// Execution: all three interfaces in one system.
+fn mixed_ssd(dir: &Path) -> PathBuf {
+    let ssd = Path::new(env!("CARGO_MANIFEST_DIR")).join("../fmus/systems/robotenis_se.ssd");
+    let text = std::fs::read_to_string(ssd).expect("read robotenis_se.ssd");
+    let src = |id: &str| format!("source=\"../../target/fmus/{id}.fmu\"");
+    let abs = |p: PathBuf| format!("source=\"{}\"", p.display());
+    let text = text
+        .replace(
+            &src("delta_robot"),
+            &abs(fmu_packaging::testing::fmu3("delta_robot")),
+        )
+        .replace(&src("ball"), &abs(fmu_packaging::testing::fmu("ball")))
+        .replace(
+            &src("robot_controller"),
+            &abs(fmu_packaging::testing::fmu("robot_controller")),
+        );
+    assert!(
+        !text.contains("../../target/fmus/"),
+        "every source replaced"
+    );
+    let out = dir.join("robotenis_mixed.ssd");
+    std::fs::write(&out, text).expect("write the .ssd");
+    out
+}
+
+#[test]
+fn scheduled_execution_co_simulation_3_and_2_mix_in_one_system() {
+    let dir = tempfile::tempdir().expect("temp dir");
+    let ssd = mixed_ssd(dir.path());
+    let cs = fmu_packaging::testing::system("robotenis");
+    for (file, out) in [(ssd, "mixed.csv"), (cs, "cs.csv")] {
+        let o = mrsim(
+            &[
+                "run",
+                &file.to_string_lossy(),
+                "--stop",
+                "0.5",
+                "--output-interval",
+                "1/2000",
+                "--out",
+                out,
+            ],
+            dir.path(),
+        );
+        assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    }
+    let o = mrsim(&["info", "robotenis_mixed.ssd"], dir.path());
+    let info = String::from_utf8_lossy(&o.stdout);
+    assert!(
+        info.contains("FMI 3.0 Scheduled Execution, model partitions `visual_clock`"),
+        "{info}"
+    );
+    let (_, a) = read_csv(&dir.path().join("cs.csv"));
+    let (header, b) = read_csv(&dir.path().join("mixed.csv"));
+    assert_eq!(a["time"], b["time"], "the same sample times");
+    let mut n = 0;
+    for name in header.iter().filter(|n| *n != "time") {
+        if let Some(x) = a.get(&cs_name(name)) {
+            assert_eq!(x, &b[name], "{name}");
+            n += 1;
+        }
+    }
+    println!(
+        "robotenis with FMI 3.0 CS plant, FMI 2.0 ball, SE controller: {n} columns equal to robotenis"
+    );
+    assert!(n >= 78, "{n} columns compared");
+}
