@@ -312,6 +312,12 @@ fn read_fmus(ctx: &Ctx) -> Result<Vec<Fmu>> {
             Ok(bytes)
         };
         let xml = String::from_utf8(entry("modelDescription.xml")?)?;
+        // The driver is FMI 2.0 Co-Simulation; a Scheduled Execution-only FMU (FMI 3.0,
+        // robot_controller) has no such interface. Its binaries are the kit's, as every
+        // other's, and master/tests/scheduled_execution.rs runs it natively.
+        if !xml.contains("<CoSimulation") {
+            continue;
+        }
         let binaries = PLATFORMS
             .iter()
             .map(|p| entry(&p.fmu_entry(&c.id)).with_context(|| format!("{}: no binary", p.folder)))
