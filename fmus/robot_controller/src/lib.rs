@@ -14,14 +14,16 @@
 //! The five models are the FMU crates' own `Model`s, compiled in from their sources (one
 //! implementation, as fmu-kit asks), each with its own knowns. An activation runs each model
 //! as mrsim's sample-and-hold runs the Co-Simulation chain at that instant: each model's
-//! outputs from inputs set from its sources (an input that no output depends on keeps the
-//! value it was last set to), then every model's step from t over one interval. The
+//! outputs from inputs set from its sources, in the chain's feedthrough order (the planner
+//! twice: its reference before the visual controller, its segment after), then every model's
+//! step from t over one interval. The
 //! planner's segment crosses from the visual partition to the joint partition (FMI 3.0 §5.1:
 //! a clocked variable of one partition read by another): the joint partition reads the value
 //! of the planner's last activation. At an instant where both clocks tick, the visual
 //! partition goes first (priority 0), as the planner precedes the joint controller in the
 //! chain's feedthrough order, so the joint controller sees the segment planned at that
-//! instant. The result is the Co-Simulation chain's, bit for bit (tests/tests/se_systems.rs).
+//! instant. The result is the Co-Simulation chain's, bit for bit
+//! (master/tests/scheduled_execution.rs).
 
 use fmu_kit::compose::{Ins, Link, Outs, Part, links_in};
 use fmu_kit::{Model, ModelError, ModelInfo, Partition, Value, Values, Variable};
