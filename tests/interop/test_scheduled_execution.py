@@ -3,8 +3,10 @@
 descriptions, reads robot_controller as Scheduled Execution only with two prioritised clocks,
 and, as an SE master written here (activate each partition at its ticks, in priority order),
 gives mrsim's `mrsim run robot_controller.fmu` results exactly; an activation off the clock's
-grid is an error with the FMU's message."""
+grid is an error with the FMU's message; and a periodic FMU (joint_controller) driven as SE
+gives its Co-Simulation torques bit for bit."""
 import csv
+import math
 import subprocess
 import xml.etree.ElementTree as ET
 import zipfile
@@ -107,3 +109,42 @@ def test_an_activation_off_the_grid_is_refused(controller, tmp_path):
     assert any("is not a tick of clock joint_clock" in s for s in said), said
     fmu.terminate()
     fmu.freeInstance()
+
+
+def test_a_periodic_fmu_as_scheduled_execution_equals_its_co_simulation(fmu_dir, tmp_path):
+    """joint_controller offers SE beside CS (its clock is one partition): FMPy activating it
+    at k/2000 s gives the torques FMPy's Co-Simulation run (eventModeUsed = false, a step of
+    one period from each tick) gives, bit for bit, for the same inputs."""
+    from fmpy.fmi3 import FMU3Slave
+    fmu_path = fmu_dir / "fmi3" / "joint_controller.fmu"
+    md = read_model_description(str(fmu_path))
+    vr = {v.name: v.valueReference for v in md.modelVariables}
+    unzipped = extract(str(fmu_path), str(tmp_path / "jc"))
+    home = 0.27373707754004495
+
+    def drive(fmu, tick):
+        fmu.enterInitializationMode(startTime=0.0)
+        fmu.setFloat64([vr["a_m"]], [1.0, -0.5, 0.2])
+        fmu.exitInitializationMode()
+        out = []
+        for k in range(200):
+            t = k / 2000
+            theta = [home + 1e-3 * math.sin(k / 7 + i) for i in range(3)]
+            fmu.setFloat64([vr["theta_m"]], theta)
+            tick(fmu, t)
+            out.append(fmu.getFloat64([vr["tau"]], 3))
+            if isinstance(fmu, FMU3Slave):
+                fmu.doStep(t, 1 / 2000)
+        fmu.terminate()
+        fmu.freeInstance()
+        return out
+
+    se = FMU3ScheduledExecution(guid=md.guid, unzipDirectory=unzipped, modelIdentifier="joint_controller",
+                                instanceName="se")
+    se.instantiate()
+    by_se = drive(se, lambda f, t: f.activateModelPartition(vr["clock"], t))
+    cs = FMU3Slave(guid=md.guid, unzipDirectory=unzipped, modelIdentifier="joint_controller", instanceName="cs")
+    cs.instantiate(eventModeUsed=False)
+    by_cs = drive(cs, lambda f, t: None)
+    assert by_se == by_cs
+    assert len({tuple(x) for x in by_se}) > 100, "the torques change"
