@@ -672,8 +672,11 @@ fn scheduled_execution_runs_each_partition_at_its_ticks() {
     assert_eq!(i.get(&[3], 1).unwrap(), [3.0]);
     i.activate(FAST, 0.30000000000000004).unwrap();
     assert_eq!(i.get(&[3, 5], 2).unwrap(), [12.0, 0.3]);
-    // lockPreemption and unlockPreemption around each of the 6 activations.
+    // lockPreemption and unlockPreemption around each of the 6 activations, and around a
+    // refused one too.
     assert_eq!(LOCKS.with(|l| l.get()), 12);
+    assert!(i.activate(FAST, 0.35).is_err());
+    assert_eq!(LOCKS.with(|l| l.get()), 14);
     // The exact intervals of the clocks.
     let (mut num, mut den, mut q) = ([0u64; 2], [0u64; 2], [0; 2]);
     // SAFETY: two vrs, two slots per array.

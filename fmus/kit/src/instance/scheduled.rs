@@ -5,8 +5,8 @@
 //! grid of its clock exactly as the Co-Simulation path checks ticks: tick n of a clock is at
 //! t_start + (n p)/q (`TickClock`), an activation must be tick `next` of its clock within
 //! `TICK_TOLERANCE` of the interval, and no tick may be skipped. Across clocks, time never goes
-//! back, and clocks due at one instant are activated in priority order (smaller first): this
-//! kit does not preempt, it calls lockPreemption/unlockPreemption around each activation.
+//! back, and clocks due at one instant are activated in priority order (smaller first). An
+//! activation is not preemptible: lockPreemption/unlockPreemption enclose each one.
 
 use super::{Instance, OK, Status, g17};
 use crate::clock::TickClock;
@@ -37,6 +37,18 @@ struct SeClock {
     clock: TickClock,
     /// The tick to activate next.
     next: u64,
+}
+
+/// Calls unlockPreemption when dropped (every exit of an activation).
+struct Unlock(s3::fmi3UnlockPreemptionCallback);
+
+impl Drop for Unlock {
+    fn drop(&mut self) {
+        if let Some(unlock) = self.0 {
+            // SAFETY: the importer's callback, as fmi3InstantiateScheduledExecution got it.
+            unsafe { unlock() };
+        }
+    }
 }
 
 /// What a Scheduled Execution instance adds: callbacks, clocks, the last activation.
@@ -135,6 +147,14 @@ impl<M: Model> Instance<M> {
                 "{func}: this instance was not created by fmi3InstantiateScheduledExecution"
             ));
         };
+        // The whole activation, checks included, is one critical section: lockPreemption at
+        // entry, unlockPreemption at every exit (FMI 3.0 §5.2.1).
+        let callbacks = se.callbacks;
+        if let Some(lock) = callbacks.lock {
+            // SAFETY: the importer's callback, as fmi3InstantiateScheduledExecution got it.
+            unsafe { lock() };
+        }
+        let _unlock = Unlock(callbacks.unlock);
         let Some(i) = se.clocks.iter().position(|c| c.vr == clock_vr) else {
             return self.fail(format!(
                 "{func}: value reference {clock_vr} is not an input clock of this FMU (its clocks: {})",
@@ -202,16 +222,7 @@ impl<M: Model> Instance<M> {
                 ));
             }
         }
-        let callbacks = se.callbacks;
-        if let Some(lock) = callbacks.lock {
-            // SAFETY: the importer's callback, as fmi3InstantiateScheduledExecution got it.
-            unsafe { lock() };
-        }
         let result = self.run_partition(i, t_n, period);
-        if let Some(unlock) = callbacks.unlock {
-            // SAFETY: as above.
-            unsafe { unlock() };
-        }
         if let Err(e) = result {
             return self.model_failed(format!(
                 "{func}: clock {} tick {} at t = {}: {e}",
