@@ -204,6 +204,8 @@ pub fn default_interval(system: &System, stop: Rational) -> Option<Rational> {
         .components
         .iter()
         .filter_map(|c| match c.rate {
+            // A Scheduled Execution component: its shortest clock, not their gcd.
+            Rate::Periodic(_) if !c.clocks.is_empty() => c.clocks.iter().copied().min(),
             Rate::Periodic(p) if p > zero => Some(p),
             _ => None,
         })

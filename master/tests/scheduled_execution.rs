@@ -62,16 +62,7 @@ fn robotenis_se_reproduces_the_co_simulation_chain() {
     let se = fmu_packaging::testing::system("robotenis_se");
     for (ssp, out) in [(&cs, "cs.csv"), (&se, "se.csv")] {
         let o = mrsim(
-            &[
-                "run",
-                &ssp.to_string_lossy(),
-                "--stop",
-                "3",
-                "--output-interval",
-                "1/2000",
-                "--out",
-                out,
-            ],
+            &["run", &ssp.to_string_lossy(), "--stop", "3", "--out", out],
             dir.path(),
         );
         assert!(
@@ -83,7 +74,10 @@ fn robotenis_se_reproduces_the_co_simulation_chain() {
     }
     let (_, a) = read_csv(&dir.path().join("cs.csv"));
     let (header, b) = read_csv(&dir.path().join("se.csv"));
+    // The default output interval is the shortest period: 1/2000 s in both (for the SE
+    // FMU its shortest clock, not the gcd of its clocks).
     assert_eq!(a["time"], b["time"], "the same sample times");
+    assert_eq!(a["time"].len(), 6001, "0..3 s every 1/2000 s");
     let mut worst = (0.0f64, String::from("(all equal)"));
     let mut compared = Vec::new();
     for name in header.iter().filter(|n| *n != "time") {
@@ -107,7 +101,7 @@ fn robotenis_se_reproduces_the_co_simulation_chain() {
         }
     }
     println!(
-        "robotenis_se vs robotenis, 0..3 s every 1/2000 s: {} common columns x {} rows; \
+        "robotenis_se vs robotenis, mrsim run --stop 3 (every 1/2000 s): {} common columns x {} rows; \
          largest difference {:e} ({})",
         compared.len(),
         a["time"].len(),
