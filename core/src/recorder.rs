@@ -643,6 +643,7 @@ mod tests {
             ],
             output_dependencies: vec![None; 4],
             parameters: vec![],
+            clocks: vec![],
         };
         System {
             name: "s".into(),

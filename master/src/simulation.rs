@@ -204,6 +204,8 @@ pub fn default_interval(system: &System, stop: Rational) -> Option<Rational> {
         .components
         .iter()
         .filter_map(|c| match c.rate {
+            // A Scheduled Execution component: its shortest clock, not their gcd.
+            Rate::Periodic(_) if !c.clocks.is_empty() => c.clocks.iter().copied().min(),
             Rate::Periodic(p) if p > zero => Some(p),
             _ => None,
         })
@@ -922,6 +924,7 @@ mod tests {
             outputs: vec![],
             output_dependencies: vec![],
             parameters: vec![],
+            clocks: vec![],
         });
         let mut fast = sys.components[0].clone();
         fast.rate = Rate::Periodic(Rational::new(1, 2000).unwrap());
@@ -1027,6 +1030,7 @@ mod tests {
             outputs: vec![port("y", 1, VarType::Real)],
             output_dependencies: vec![Some(vec![])],
             parameters: vec![],
+            clocks: vec![],
         };
         let system = System {
             name: "lags".into(),

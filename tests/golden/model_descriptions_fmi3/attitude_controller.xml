@@ -1,6 +1,7 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="attitude_controller" instantiationToken="{6daa787a-df95-3e47-0365-682e5e28bbd4}" description="Geometric PD / PD+FF attitude controller with Luenberger or Riemannian observer (physics.md 4.5-4.7)." generationTool="delta-cosim fmu-kit" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="3.0" modelName="attitude_controller" instantiationToken="{3ab67b60-636c-de55-06ab-5586d73524e8}" description="Geometric PD / PD+FF attitude controller with Luenberger or Riemannian observer (physics.md 4.5-4.7)." generationTool="delta-cosim fmu-kit" variableNamingConvention="structured">
   <CoSimulation modelIdentifier="attitude_controller" canHandleVariableCommunicationStepSize="true" canGetAndSetFMUState="true" canSerializeFMUState="true" hasEventMode="true" providesIntermediateUpdate="false" canReturnEarlyAfterIntermediateUpdate="false"/>
+  <ScheduledExecution modelIdentifier="attitude_controller" canGetAndSetFMUState="false" canSerializeFMUState="false"/>
   <UnitDefinitions>
     <Unit name="s"><BaseUnit s="1"/></Unit>
     <Unit name="N.m/rad"><BaseUnit kg="1" m="2" s="-2" rad="-1"/></Unit>
@@ -55,7 +56,7 @@
     <Float64 name="K_P_gain" valueReference="68" description="k_P in use (N.m/rad; 1/s2 per unit inertia when gains = 1, 2)" causality="output" variability="discrete" initial="calculated" clocks="80"/>
     <Float64 name="K_D_gain" valueReference="69" description="k_D in use (N.m.s/rad; 1/s per unit inertia when gains = 1, 2)" causality="output" variability="discrete" initial="calculated" clocks="80"/>
     <Float64 name="R_target" valueReference="70" description="Regulation target of mode 3" causality="input" variability="continuous" start="1.0 0.0 0.0 0.0 1.0 0.0 0.0 0.0 1.0" unit="1"><Dimension start="3"/><Dimension start="3"/></Float64>
-    <Clock name="clock" valueReference="80" description="The sample clock: each activation is one tick of the model" causality="input" variability="discrete" intervalVariability="fixed" supportsFraction="true"><Annotations><Annotation type="org.delta-cosim"><Interval parameter="period"/></Annotation></Annotations></Clock>
+    <Clock name="clock" valueReference="80" description="The sample clock: each activation is one tick of the model" causality="input" variability="discrete" intervalVariability="fixed" supportsFraction="true" priority="0"><Annotations><Annotation type="org.delta-cosim"><Interval parameter="period"/></Annotation></Annotations></Clock>
   </ModelVariables>
   <ModelStructure>
     <Output valueReference="50" dependencies="30 39 70"/>

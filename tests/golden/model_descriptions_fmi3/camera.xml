@@ -1,6 +1,7 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="camera" instantiationToken="{178dcb50-83b6-cb25-c4ef-320b12f025b2}" description="Eye-in-hand pinhole camera at 120 Hz with r-frame latency and seeded pixel noise (physics.md §6.2)." generationTool="delta-cosim fmu-kit" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="3.0" modelName="camera" instantiationToken="{d82c281d-2fce-9b59-99c3-6531a5d2c336}" description="Eye-in-hand pinhole camera at 120 Hz with r-frame latency and seeded pixel noise (physics.md §6.2)." generationTool="delta-cosim fmu-kit" variableNamingConvention="structured">
   <CoSimulation modelIdentifier="camera" canHandleVariableCommunicationStepSize="true" canGetAndSetFMUState="true" canSerializeFMUState="true" hasEventMode="true" providesIntermediateUpdate="false" canReturnEarlyAfterIntermediateUpdate="false"/>
+  <ScheduledExecution modelIdentifier="camera" canGetAndSetFMUState="false" canSerializeFMUState="false"/>
   <UnitDefinitions>
     <Unit name="px"/>
     <Unit name="m"><BaseUnit m="1"/></Unit>
@@ -39,7 +40,7 @@
     <Float64 name="t_capture" valueReference="24" description="Capture time of the released frame" causality="output" variability="discrete" initial="calculated" clocks="37" unit="s"/>
     <Int32 name="frame" valueReference="25" description="Index of the released frame (-1 before the first)" causality="output" variability="discrete" initial="calculated" clocks="37"/>
     <Float64 name="R_WC" valueReference="27" description="Mounting ^W R_C (a rotation): diag(1, -1, -1) looks down (physics.md §6.2), [[0,0,1],[-1,0,0],[0,-1,0]] along +x_W (§9.1)" causality="parameter" variability="fixed" initial="exact" start="1.0 0.0 0.0 0.0 -1.0 0.0 0.0 0.0 -1.0" unit="1"><Dimension start="3"/><Dimension start="3"/></Float64>
-    <Clock name="clock" valueReference="37" description="The sample clock: each activation is one tick of the model" causality="input" variability="discrete" intervalVariability="fixed" supportsFraction="true"><Annotations><Annotation type="org.delta-cosim"><Interval parameter="period"/></Annotation></Annotations></Clock>
+    <Clock name="clock" valueReference="37" description="The sample clock: each activation is one tick of the model" causality="input" variability="discrete" intervalVariability="fixed" supportsFraction="true" priority="0"><Annotations><Annotation type="org.delta-cosim"><Interval parameter="period"/></Annotation></Annotations></Clock>
   </ModelVariables>
   <ModelStructure>
     <Output valueReference="20" dependencies=""/>
