@@ -581,6 +581,7 @@ mod tests {
             outputs: vec![],
             output_dependencies: vec![],
             parameters: vec![],
+            clocks: vec![],
         };
         System {
             name: "s".into(),
