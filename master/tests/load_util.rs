@@ -172,6 +172,29 @@ pub fn run_mrsim(dir: &Path, args: &[&str]) -> Output {
         .expect("the mrsim binary runs")
 }
 
+/// `mrsim ARGS` in `dir`.
+pub fn mrsim(args: &[&str], dir: &Path) -> Output {
+    run_mrsim(dir, args)
+}
+
+/// The `mrsim: error: ` lines a run printed.
+pub fn error_lines(o: &Output) -> Vec<String> {
+    String::from_utf8_lossy(&o.stderr)
+        .lines()
+        .filter(|l| l.starts_with("mrsim: error: "))
+        .map(str::to_string)
+        .collect()
+}
+
+/// The one error line of a run that failed cleanly (no panic).
+pub fn error_line(o: &Output) -> String {
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert!(!err.contains("panicked"), "{err}");
+    let lines = error_lines(o);
+    assert_eq!(lines.len(), 1, "one error line: {err}");
+    lines[0].clone()
+}
+
 /// What a run printed on stderr.
 pub fn stderr(o: &Output) -> String {
     String::from_utf8_lossy(&o.stderr).into_owned()

@@ -1,26 +1,11 @@
 //! `mrsim plot` and `mrsim run --report` from the command line: the files they write and the
 //! one-line errors (exit 2) for bad input. The report in a browser: tests/interop/test_report.py.
 
-use std::path::Path;
-use std::process::{Command, Output};
+use std::process::Command;
 
-fn mrsim(args: &[&str], dir: &Path) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_mrsim"))
-        .args(args)
-        .current_dir(dir)
-        .output()
-        .expect("run mrsim")
-}
-
-fn error_line(o: &Output) -> String {
-    let err = String::from_utf8_lossy(&o.stderr);
-    let lines: Vec<&str> = err
-        .lines()
-        .filter(|l| l.starts_with("mrsim: error: "))
-        .collect();
-    assert_eq!(lines.len(), 1, "one error line: {err}");
-    lines[0].to_string()
-}
+#[path = "load_util.rs"]
+mod util;
+use util::{error_line, mrsim};
 
 const CSV: &str =
     "time,a.x,a.on,\"b.R[1,2]\",b.label\n0,0,0,1,start\n0.5,0.25,1,0.5,\"x, y\"\n1,1,1,0,end\n";

@@ -6,6 +6,10 @@
 use std::path::Path;
 use std::process::{Command, Output};
 
+#[path = "load_util.rs"]
+mod util;
+use util::error_line;
+
 /// `mrsim args` in `dir` with files limited to `kib` KiB (SIGXFSZ ignored, so a write past
 /// the limit fails with EFBIG instead of killing the process).
 fn mrsim_limited(dir: &Path, kib: u64, args: &[&str]) -> Output {
@@ -19,32 +23,18 @@ fn mrsim_limited(dir: &Path, kib: u64, args: &[&str]) -> Output {
         .expect("bash runs")
 }
 
-fn one_error_line(o: &Output) -> String {
-    let err = String::from_utf8_lossy(&o.stderr);
-    let lines: Vec<&str> = err
-        .lines()
-        .filter(|l| l.starts_with("mrsim: error: "))
-        .collect();
-    assert_eq!(lines.len(), 1, "one error line: {err}");
-    assert!(!err.contains("panicked"), "{err}");
-    lines[0].to_string()
-}
-
-/// The file size limit of the test runs.
-const LIMIT_KIB: u64 = 40 * 1024;
-
 #[test]
 fn a_full_disk_keeps_every_complete_row_and_row_group() {
     let ssp = fmu_packaging::testing::system("observers");
     let ssp = ssp.to_str().expect("utf-8");
     let dir = tempfile::tempdir().expect("tmp");
-    // 100 s at 1 ms: 100001 rows, about 50 MB in either format; the limit lets one Parquet
-    // row group (about 33 MB) through.
-    for out in ["r.csv", "r.parquet"] {
+    // At 1 ms the CSV meets its 12 MiB limit after about 11,000 rows (1.1 kB a row); the
+    // Parquet limit lets one row group (62,601 rows, about 35 MB) through and stops the second.
+    for (out, stop, limit_kib) in [("r.csv", "40", 12 << 10), ("r.parquet", "100", 40 << 10)] {
         let o = mrsim_limited(
             dir.path(),
-            LIMIT_KIB,
-            &["run", ssp, "--stop", "100", "--out", out],
+            limit_kib,
+            &["run", ssp, "--stop", stop, "--out", out],
         );
         assert_eq!(
             o.status.code(),
@@ -52,7 +42,7 @@ fn a_full_disk_keeps_every_complete_row_and_row_group() {
             "{}",
             String::from_utf8_lossy(&o.stderr)
         );
-        let line = one_error_line(&o);
+        let line = error_line(&o);
         assert!(
             line.contains("cannot write") && line.contains(".partial"),
             "{line}"
@@ -60,11 +50,18 @@ fn a_full_disk_keeps_every_complete_row_and_row_group() {
         assert!(!dir.path().join(out).exists());
         let partial = dir.path().join(format!("{out}.partial"));
         let size = std::fs::metadata(&partial).expect("partial").len();
-        assert!(size <= LIMIT_KIB << 10, "{size}");
+        assert!(size <= limit_kib << 10, "{size}");
         // Read back as `mrsim plot` does: the rows up to the failure, in order.
         let rec = mrsim::results::read(&rename_for_reading(&partial, out)).expect("readable");
         let n = rec.time.len();
         assert!(n > 1000 && n < 100_001, "{out}: {n} rows");
+        if out == "r.parquet" {
+            assert_eq!(
+                n,
+                mrsim::parquet_file::group_rows(rec.columns.len()),
+                "one row group"
+            );
+        }
         assert!(rec.time.windows(2).all(|w| w[1] > w[0]));
         assert!((rec.time[n - 1] - (n - 1) as f64 / 1000.0).abs() < 1e-9);
         let row_lengths_equal = rec.columns.iter().all(|c| c.len() == n);

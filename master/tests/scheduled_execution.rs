@@ -9,25 +9,10 @@
 use std::collections::HashMap;
 use std::io::{Read, Write};
 use std::path::{Path, PathBuf};
-use std::process::{Command, Output};
 
-fn mrsim(args: &[&str], dir: &Path) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_mrsim"))
-        .args(args)
-        .current_dir(dir)
-        .output()
-        .expect("run mrsim")
-}
-
-fn error_line(o: &Output) -> String {
-    let err = String::from_utf8_lossy(&o.stderr);
-    let lines: Vec<&str> = err
-        .lines()
-        .filter(|l| l.starts_with("mrsim: error: "))
-        .collect();
-    assert_eq!(lines.len(), 1, "one error line: {err}");
-    lines[0].to_string()
-}
+#[path = "load_util.rs"]
+mod util;
+use util::{error_line, mrsim};
 
 /// A CSV of `mrsim run`: column name -> values, and the time column.
 fn read_csv(path: &Path) -> (Vec<String>, HashMap<String, Vec<f64>>) {

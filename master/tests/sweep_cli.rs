@@ -7,23 +7,10 @@
 //! lag's output at t is y0 exp(-t/T_c) (the product of the steps' factors, to round-off).
 
 use std::path::Path;
-use std::process::{Command, Output};
 
-fn mrsim(args: &[&str], dir: &Path) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_mrsim"))
-        .args(args)
-        .current_dir(dir)
-        .output()
-        .expect("run mrsim")
-}
-
-fn error_lines(o: &Output) -> Vec<String> {
-    String::from_utf8_lossy(&o.stderr)
-        .lines()
-        .filter(|l| l.starts_with("mrsim: error: "))
-        .map(str::to_string)
-        .collect()
-}
+#[path = "load_util.rs"]
+mod util;
+use util::{error_lines, mrsim};
 
 /// a -> b, both at 1/100 s, stop 1 s, beside a copy of first_order.fmu.
 fn chain(dir: &Path) {

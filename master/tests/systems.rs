@@ -10,9 +10,8 @@
 mod util;
 
 use std::path::{Path, PathBuf};
-use std::process::Output;
 
-use util::{packaged_fmu, stderr};
+use util::{mrsim, packaged_fmu, stderr};
 
 /// A fresh folder holding a copy of first_order.fmu, removed when dropped (nothing is left
 /// in /tmp).
@@ -107,11 +106,6 @@ fn ssd(components: &[C], connections: &[(&str, &str, &str, &str)], experiment: &
     s += &format!("  <ssd:DefaultExperiment {experiment}/>\n");
     s += "</ssd:SystemStructureDescription>\n";
     s
-}
-
-/// `mrsim ARGS` in `dir` (argument order of these tests).
-fn mrsim(args: &[&str], dir: &Path) -> Output {
-    util::run_mrsim(dir, args)
 }
 
 fn write_ssd(dir: &Path, text: &str) -> PathBuf {
