@@ -691,6 +691,7 @@ fn resolve(
             })
         };
         let mut named_whole: Vec<&str> = Vec::new();
+        let mut scalars: Vec<&str> = Vec::new();
         for (ii, p) in comp.inputs.iter().enumerate() {
             if source_of.contains_key(&(ci, ii)) || ssd.components.len() < 2 {
                 continue;
@@ -715,11 +716,18 @@ fn resolve(
                         a.dims.iter().product::<usize>()
                     )
                 }
-                None => format!(
-                    "input `{}` is not connected; it keeps its start value",
-                    p.name
-                ),
+                None => {
+                    scalars.push(p.name.as_str());
+                    continue;
+                }
             };
+            warnings.push(format!(
+                "{}: component `{}`: {what}",
+                file.display(),
+                comp.name
+            ));
+        }
+        if let Some(what) = unconnected_scalars(&scalars, &comp.inputs) {
             warnings.push(format!(
                 "{}: component `{}`: {what}",
                 file.display(),
@@ -1232,4 +1240,78 @@ fn component_rate(
         return Err(bad(format!("period {p} s ({source}) is not positive")));
     }
     Ok((Rate::Periodic(p), source, Vec::new()))
+}
+
+/// One warning for a component's unconnected scalar inputs, in input order. Elements named
+/// `base[..]` (the FMI 2.0 names of an array) are shown as `base[*]` when none of `base` is
+/// connected, so a 3x3 matrix input is one name, not nine lines.
+fn unconnected_scalars(unconnected: &[&str], inputs: &[Port]) -> Option<String> {
+    let base = |name: &str| -> Option<String> {
+        name.strip_suffix(']')
+            .and_then(|n| n.find('[').map(|i| name[..i].to_string()))
+    };
+    match unconnected {
+        [] => None,
+        [one] => Some(format!(
+            "input `{one}` is not connected; it keeps its start value"
+        )),
+        _ => {
+            let mut shown: Vec<String> = Vec::new();
+            for name in unconnected {
+                let whole = base(name).filter(|b| {
+                    inputs
+                        .iter()
+                        .filter(|p| base(&p.name).as_deref() == Some(b.as_str()))
+                        .all(|p| unconnected.contains(&p.name.as_str()))
+                });
+                let item = match whole {
+                    Some(b) => format!("`{b}[*]`"),
+                    None => format!("`{name}`"),
+                };
+                if !shown.contains(&item) {
+                    shown.push(item);
+                }
+            }
+            Some(format!(
+                "inputs {} ({} values) are not connected; they keep their start values",
+                shown.join(", "),
+                unconnected.len()
+            ))
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn inputs(names: &[&str]) -> Vec<Port> {
+        names
+            .iter()
+            .enumerate()
+            .map(|(i, n)| Port {
+                name: n.to_string(),
+                vr: i as u32,
+                ty: VarType::Real,
+                unit: None,
+            })
+            .collect()
+    }
+
+    #[test]
+    fn unconnected_inputs_are_one_line_per_component_arrays_shown_whole() {
+        let all = inputs(&["P[1]", "P[2]", "R[1,1]", "R[1,2]", "gain", "u[1]", "u[2]"]);
+        assert_eq!(unconnected_scalars(&[], &all), None);
+        assert_eq!(
+            unconnected_scalars(&["gain"], &all).unwrap(),
+            "input `gain` is not connected; it keeps its start value"
+        );
+        // u[2] is connected, so u[1] is named alone; P and R are wholly unconnected.
+        let some = ["P[1]", "P[2]", "R[1,1]", "R[1,2]", "gain", "u[1]"];
+        assert_eq!(
+            unconnected_scalars(&some, &all).unwrap(),
+            "inputs `P[*]`, `R[*]`, `gain`, `u[1]` (6 values) are not connected; they keep their \
+             start values"
+        );
+    }
 }

@@ -128,9 +128,11 @@ def test_info_and_validate_return_structured_data(fmu_dir):
     assert info.component("delta").outputs[0] == mr.Port("theta[1]", "Real", "rad")
     v = mr.validate(fmu_dir / "robotenis.ssp")
     assert (v.components, v.connections, v.tick) == (7, 52, Fraction(1, 6000))
-    # Unconnected inputs only: the platform's external force, and the ball's paddle inputs (no paddle here).
-    assert all("is not connected; it keeps its start value" in w for w in v.warnings), v.warnings
-    assert sum("`F_ext[" in w for w in v.warnings) == 3
+    # Unconnected inputs only, one line per component: the platform's external force, and the
+    # ball's paddle inputs (no paddle here).
+    assert len(v.warnings) == 2 and all("are not connected; they keep their start values" in w for w in v.warnings), v.warnings
+    assert any("`delta`: inputs `F_ext[*]` (3 values)" in w for w in v.warnings), v.warnings
+    assert any("`ball`: inputs `P[*]`, `dP[*]`, `R[*]`, `omega[*]` (18 values)" in w for w in v.warnings), v.warnings
     faster = mr.info(fmu_dir / "robotenis.ssp", params={"camera.period": Fraction(1, 125)})
     assert (faster.component("camera").period, faster.hyperperiod) == (Fraction(1, 125), Fraction(1, 5))
 
