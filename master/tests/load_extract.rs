@@ -10,6 +10,13 @@ use mrsim::archive::{ArchiveError, Limits, extract};
 use mrsim::load::{LoadError, validate};
 use util::*;
 
+/// The tests of this file one at a time: each looks for folders left behind by its own
+/// extraction, and a folder another test is extracting into at that moment would look like one.
+fn serial() -> std::sync::MutexGuard<'static, ()> {
+    static SERIAL: std::sync::Mutex<()> = std::sync::Mutex::new(());
+    SERIAL.lock().unwrap_or_else(|e| e.into_inner())
+}
+
 /// Temp folders named mrsim-* right now (to see that a failed extraction leaves none).
 fn mrsim_dirs() -> Vec<std::path::PathBuf> {
     std::fs::read_dir(std::env::temp_dir())
@@ -45,6 +52,7 @@ fn refused(archive: &Path, limits: &Limits) -> LoadError {
 
 #[test]
 fn dotdot_entry() {
+    let _serial = serial();
     let d = tempfile::tempdir().expect("tmp");
     let z = d.path().join("evil.fmu");
     write_zip(
@@ -64,6 +72,7 @@ fn dotdot_entry() {
 
 #[test]
 fn absolute_entry() {
+    let _serial = serial();
     let d = tempfile::tempdir().expect("tmp");
     let z = d.path().join("evil.fmu");
     let target = d.path().join("abs_target");
@@ -79,6 +88,7 @@ fn absolute_entry() {
 
 #[test]
 fn symlink_entry() {
+    let _serial = serial();
     let d = tempfile::tempdir().expect("tmp");
     let z = d.path().join("evil.fmu");
     write_zip(
@@ -94,6 +104,7 @@ fn symlink_entry() {
 
 #[test]
 fn oversize_total_checked_while_streaming() {
+    let _serial = serial();
     let d = tempfile::tempdir().expect("tmp");
     let z = d.path().join("big.fmu");
     let big = vec![0u8; 300_000]; // compresses to almost nothing
@@ -131,6 +142,7 @@ fn oversize_total_checked_while_streaming() {
 
 #[test]
 fn too_many_entries() {
+    let _serial = serial();
     let d = tempfile::tempdir().expect("tmp");
     let z = d.path().join("many.fmu");
     let names: Vec<String> = (0..20).map(|i| format!("f{i}")).collect();
@@ -152,6 +164,7 @@ fn too_many_entries() {
 
 #[test]
 fn not_a_zip_and_missing_model_description() {
+    let _serial = serial();
     let d = tempfile::tempdir().expect("tmp");
     let z = d.path().join("text.fmu");
     std::fs::write(&z, "hello").expect("write");
@@ -175,6 +188,7 @@ fn not_a_zip_and_missing_model_description() {
 
 #[test]
 fn extraction_folder_removed_on_drop() {
+    let _serial = serial();
     let d = tempfile::tempdir().expect("tmp");
     let z = d.path().join("ok.fmu");
     write_zip(
