@@ -62,6 +62,10 @@ struct FileArgs {
     /// Parameter override `comp.var=value` (repeatable; wins over the file's bindings).
     #[arg(long = "param", value_name = "COMP.VAR=VALUE")]
     params: Vec<String>,
+    /// FMI 3.0 interface of a component whose FMU offers both: `comp=scheduled-execution` or
+    /// `comp=co-simulation` (repeatable). Default: Co-Simulation when offered.
+    #[arg(long = "interface", value_name = "COMP=INTERFACE")]
+    interfaces: Vec<String>,
 }
 
 #[derive(Debug, clap::Args)]
@@ -219,6 +223,9 @@ struct HostArgs {
     /// The FMI 3.0 clock intervals as scheduled, one per clock (`1/120,1/2000`).
     #[arg(long, value_delimiter = ',')]
     clocks: Vec<String>,
+    /// The FMI 3.0 interface chosen (`--interface` of `run`).
+    #[arg(long)]
+    interface: Option<String>,
     fmu: PathBuf,
     instance: String,
 }
@@ -316,7 +323,15 @@ pub fn main_with_args(args: impl IntoIterator<Item = OsString>) -> ExitCode {
                     return ExitCode::from(2);
                 }
             };
+            let interface = match h.interface.as_deref().map(str::parse).transpose() {
+                Ok(i) => i,
+                Err(e) => {
+                    eprintln!("mrsim: error: --interface: {e}");
+                    return ExitCode::from(2);
+                }
+            };
             return crate::isolate::host(&crate::isolate::HostArgs {
+                interface,
                 fmu: &h.fmu,
                 dir: &h.dir,
                 instance: &h.instance,
@@ -374,6 +389,9 @@ fn builder(args: &FileArgs) -> SimulationBuilder {
     }
     for p in &args.params {
         b = b.param_text(p);
+    }
+    for i in &args.interfaces {
+        b = b.interface_text(i);
     }
     b
 }
@@ -1312,10 +1330,14 @@ fn info(args: &FileArgs) -> Result<(), Failure> {
         };
         let (fmu, from) = loaded.components.get(i).map_or((String::new(), ""), |ci| {
             let shown = ci.fmu.shown.display().to_string();
-            // FMI 3.0 FMUs say so, and whether mrsim drives their clocks in Event Mode.
+            // FMI 3.0 FMUs say so, the interface they run with, and whether mrsim drives
+            // their clocks in Event Mode.
             let shown = match ci.fmu.model.fmi3.as_deref() {
-                Some(d) if d.event_mode_used() => format!("{shown}, FMI 3.0, Event Mode"),
-                Some(_) => format!("{shown}, FMI 3.0"),
+                Some(d) if d.scheduled => format!("{shown}, FMI 3.0 Scheduled Execution"),
+                Some(d) if d.event_mode_used() => {
+                    format!("{shown}, FMI 3.0 Co-Simulation, Event Mode")
+                }
+                Some(_) => format!("{shown}, FMI 3.0 Co-Simulation"),
                 None => shown,
             };
             (shown, ci.rate_source.as_str())

@@ -156,6 +156,8 @@ pub struct HostArgs<'a> {
     pub replies: RawFd,
     /// The FMI 3.0 clock intervals as scheduled ([`ComponentInfo::clock_intervals`]).
     pub clock_intervals: &'a [crate::rational::Rational],
+    /// The FMI 3.0 interface the component chose (`None`: the description's default).
+    pub interface: Option<crate::fmu::Interface>,
 }
 
 /// `mrsim __unit-host ...`: serves one instance until the request pipe closes.
@@ -173,7 +175,7 @@ pub fn host(args: &HostArgs<'_>) -> ExitCode {
     };
     let mut out = BufWriter::new(rep);
     let mut inp = BufReader::new(req);
-    let opened = Fmu::open_extracted(args.fmu, args.dir).and_then(|mut f| {
+    let opened = Fmu::open_extracted(args.fmu, args.dir, args.interface).and_then(|mut f| {
         f.load_library()?;
         let f = Arc::new(f);
         crate::fmu::instantiate(&f, args.instance, false, args.clock_intervals)
@@ -480,6 +482,9 @@ impl IsolatedUnit {
         if !clocks.is_empty() {
             let list: Vec<String> = clocks.iter().map(ToString::to_string).collect();
             cmd.arg("--clocks").arg(list.join(","));
+        }
+        if let Some(i) = fmu.interface {
+            cmd.arg("--interface").arg(i.name());
         }
         cmd.arg(&fmu.path)
             .arg(name)

@@ -27,7 +27,7 @@ use std::sync::Arc;
 
 use crate::archive::{ArchiveError, Limits};
 use crate::fmu::model_description::{Causality, ModelDescription, Variability};
-use crate::fmu::{Fmu, FmuError, ModelDescriptionError};
+use crate::fmu::{Fmu, FmuError, Interface, ModelDescriptionError};
 use crate::rational::Rational;
 use crate::ssp::{self, Ssd, SsdComponent, SspError};
 use crate::system::{Component, Connection, Port, Rate, System, Value, VarType};
@@ -162,6 +162,16 @@ pub enum LoadError {
         /// The variable.
         variable: String,
     },
+    /// `--interface` names no component, or one whose FMU does not offer that interface.
+    #[error("{}: --interface `{}`: {message}", file.display(), crate::text::shorten(choice))]
+    Interface {
+        /// The system file.
+        file: PathBuf,
+        /// The choice as given (`camera=scheduled-execution`).
+        choice: String,
+        /// What is wrong, naming the component and what its FMU offers.
+        message: String,
+    },
     /// A parameter value that cannot be applied (wrong type, not settable, bad text).
     #[error("{}: {}: parameter `{}`: {message}", file.display(), crate::text::shorten(origin), crate::text::shorten(target))]
     BadParameter {
@@ -210,6 +220,40 @@ pub struct ParamOverride {
 impl fmt::Display for ParamOverride {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         write!(f, "{}.{}={}", self.component, self.variable, self.value)
+    }
+}
+
+/// `--interface component=scheduled-execution|co-simulation`: the FMI 3.0 interface one
+/// component runs with, for an FMU that offers both (FMI 3.0 §4, §5).
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct InterfaceChoice {
+    /// Component name.
+    pub component: String,
+    /// The interface.
+    pub interface: Interface,
+}
+
+impl fmt::Display for InterfaceChoice {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(f, "{}={}", self.component, self.interface)
+    }
+}
+
+impl std::str::FromStr for InterfaceChoice {
+    type Err = String;
+
+    fn from_str(text: &str) -> Result<Self, String> {
+        let (component, interface) = text.split_once('=').ok_or_else(|| {
+            "expected component=scheduled-execution or component=co-simulation".to_string()
+        })?;
+        let component = component.trim();
+        if component.is_empty() {
+            return Err("empty component name".into());
+        }
+        Ok(Self {
+            component: component.to_string(),
+            interface: interface.parse()?,
+        })
     }
 }
 
@@ -306,18 +350,32 @@ impl fmt::Debug for Loaded {
 
 /// Loads and instantiates `path` (.ssd, .ssp or .fmu) in this process, default limits.
 pub fn load(path: &Path, overrides: &[ParamOverride]) -> Result<Loaded, LoadError> {
-    load_with(path, overrides, &Limits::default(), &InProcess::default())
+    load_with(
+        path,
+        overrides,
+        &[],
+        &Limits::default(),
+        &InProcess::default(),
+    )
 }
 
-/// Loads `path` and makes one unit per component with `factory`.
+/// Loads `path`, each component with the interface `interfaces` chooses (else its FMU's
+/// default), and makes one unit per component with `factory`.
 pub fn load_with(
     path: &Path,
     overrides: &[ParamOverride],
+    interfaces: &[InterfaceChoice],
     limits: &Limits,
     factory: &dyn UnitFactory,
 ) -> Result<Loaded, LoadError> {
     // Each ComponentInfo (and later each in-process unit) holds its Arc<Fmu>.
-    let (v, _fmus, archive) = resolve_file(path, overrides, limits, factory.loads_libraries())?;
+    let (v, _fmus, archive) = resolve_file(
+        path,
+        overrides,
+        interfaces,
+        limits,
+        factory.loads_libraries(),
+    )?;
     // An .ssp's FMU files live in its extraction folder: it stays until every unit is made
     // (an isolated one opens its .fmu in its own process, and waits for the instance).
     let units = v
@@ -337,7 +395,16 @@ pub fn load_with(
 
 /// Parses and resolves `path` without loading any FMU binary (their presence is checked).
 pub fn validate(path: &Path, overrides: &[ParamOverride]) -> Result<Validated, LoadError> {
-    resolve_file(path, overrides, &Limits::default(), false).map(|(v, ..)| v)
+    validate_choosing(path, overrides, &[])
+}
+
+/// [`validate`], each component with the interface `interfaces` chooses (as [`load_with`]).
+pub fn validate_choosing(
+    path: &Path,
+    overrides: &[ParamOverride],
+    interfaces: &[InterfaceChoice],
+) -> Result<Validated, LoadError> {
+    resolve_file(path, overrides, interfaces, &Limits::default(), false).map(|(v, ..)| v)
 }
 
 /// The FMUs opened, and an .ssp's extraction folder (`None` for a .ssd or .fmu).
@@ -346,6 +413,7 @@ type Resolved = (Validated, Vec<Arc<Fmu>>, Option<ssp::SspArchive>);
 fn resolve_file(
     path: &Path,
     overrides: &[ParamOverride],
+    interfaces: &[InterfaceChoice],
     limits: &Limits,
     load_binaries: bool,
 ) -> Result<Resolved, LoadError> {
@@ -355,7 +423,10 @@ fn resolve_file(
         .unwrap_or_default();
     match ext.as_str() {
         "fmu" => {
-            let mut fmu = Fmu::open(path, limits)?;
+            let fmu = Fmu::open(path, limits)?;
+            let name = fmu.model.model_name.clone();
+            let chosen = choices(path, std::slice::from_ref(&name), interfaces)?;
+            let mut fmu = reopen_for(path, fmu, &name, chosen[0], limits)?;
             if load_binaries {
                 fmu.load_library()?;
             }
@@ -397,14 +468,14 @@ fn resolve_file(
         }
         "ssd" => {
             let ssd = ssp::read_ssd(path)?;
-            let fmus = open_fmus(&ssd, limits, load_binaries)?;
+            let fmus = open_fmus(&ssd, interfaces, limits, load_binaries)?;
             resolve(&ssd, fmus, overrides).map(|(v, f)| (v, f, None))
         }
         "ssp" => {
             // In-process units need the archive's folder only until its FMUs are extracted
             // themselves; isolated ones until each has opened its FMU (see `load_with`).
             let archive = ssp::read_ssp(path, limits)?;
-            let fmus = open_fmus(&archive.ssd, limits, load_binaries)?;
+            let fmus = open_fmus(&archive.ssd, interfaces, limits, load_binaries)?;
             let mut ssd = archive.ssd.clone();
             ssd.file = path.to_path_buf();
             resolve(&ssd, fmus, overrides).map(|(v, f)| (v, f, Some(archive)))
@@ -419,16 +490,104 @@ fn resolve_file(
     })
 }
 
-/// Opens every distinct FMU file once, in component order (one Arc per component).
-fn open_fmus(ssd: &Ssd, limits: &Limits, load_binaries: bool) -> Result<Vec<Arc<Fmu>>, LoadError> {
-    let mut by_file: HashMap<PathBuf, Arc<Fmu>> = HashMap::new();
+/// Per component (`names`, in order), the interface `interfaces` chooses for it; a choice that
+/// names no component, or two different choices for one, is an error.
+fn choices(
+    file: &Path,
+    names: &[String],
+    interfaces: &[InterfaceChoice],
+) -> Result<Vec<Option<Interface>>, LoadError> {
+    let mut out = vec![None; names.len()];
+    for c in interfaces {
+        let bad = |message: String| LoadError::Interface {
+            file: file.to_path_buf(),
+            choice: c.to_string(),
+            message,
+        };
+        let Some(ci) = names.iter().position(|n| *n == c.component) else {
+            return Err(bad(format!(
+                "no component `{}` in the system (components: {})",
+                crate::text::shorten(&c.component),
+                crate::text::shorten(&names.join(", "))
+            )));
+        };
+        match out[ci] {
+            Some(i) if i != c.interface => {
+                return Err(bad(format!(
+                    "component `{}` is also chosen as {i}",
+                    crate::text::shorten(&c.component)
+                )));
+            }
+            _ => out[ci] = Some(c.interface),
+        }
+    }
+    Ok(out)
+}
+
+/// `fmu` (opened for its default interface) as component `name` runs it with `chosen`: the
+/// same FMU when that is its default, else the archive opened again for `chosen`. An FMI 2.0
+/// FMU or one that does not offer `chosen` is an error saying what it offers.
+fn reopen_for(
+    file: &Path,
+    fmu: Fmu,
+    name: &str,
+    chosen: Option<Interface>,
+    limits: &Limits,
+) -> Result<Fmu, LoadError> {
+    let Some(want) = chosen else {
+        return Ok(fmu);
+    };
+    let bad = |message: String| LoadError::Interface {
+        file: file.to_path_buf(),
+        choice: format!("{name}={want}"),
+        message,
+    };
+    let Some(d) = fmu.model.fmi3.as_deref() else {
+        return Err(bad(format!(
+            "component `{}` is an FMI 2.0 FMU ({}), which offers Co-Simulation only; \
+             the interface is chosen for FMI 3.0 FMUs",
+            crate::text::shorten(name),
+            fmu.shown.display()
+        )));
+    };
+    if !d.offers.contains(&want) {
+        return Err(bad(format!(
+            "component `{}`: its FMU ({}) offers {} only, not {}",
+            crate::text::shorten(name),
+            fmu.shown.display(),
+            crate::fmu::model_description3::offered(&d.offers),
+            want.title()
+        )));
+    }
+    let default = match d.scheduled {
+        true => Interface::ScheduledExecution,
+        false => Interface::CoSimulation,
+    };
+    if want == default {
+        return Ok(fmu);
+    }
+    Ok(Fmu::open_for(&fmu.path, &fmu.shown, limits, Some(want))?)
+}
+
+/// Opens every distinct FMU file once per interface, in component order (one Arc per
+/// component), each as `interfaces` chooses.
+fn open_fmus(
+    ssd: &Ssd,
+    interfaces: &[InterfaceChoice],
+    limits: &Limits,
+    load_binaries: bool,
+) -> Result<Vec<Arc<Fmu>>, LoadError> {
+    let names: Vec<String> = ssd.components.iter().map(|c| c.name.clone()).collect();
+    let chosen = choices(&ssd.shown, &names, interfaces)?;
+    let mut by_file: HashMap<(PathBuf, Option<Interface>), Arc<Fmu>> = HashMap::new();
     let mut out = Vec::with_capacity(ssd.components.len());
-    for c in &ssd.components {
+    for (c, &want) in ssd.components.iter().zip(&chosen) {
         let key = c.source_path.canonicalize().map_err(|e| LoadError::Ssd {
             file: ssd.shown.clone(),
             element: format!("ssd:Component `{}`", c.name),
             message: format!("source `{}`: {}: {e}", c.source, c.source_path.display()),
         })?;
+        let key = (key, want);
         let fmu = match by_file.get(&key) {
             Some(f) => Arc::clone(f),
             None => {
@@ -438,7 +597,8 @@ fn open_fmus(ssd: &Ssd, limits: &Limits, load_binaries: bool) -> Result<Vec<Arc<
                     Some((archive, _)) => PathBuf::from(format!("{archive}!/{}", c.source)),
                     None => c.source_path.clone(),
                 };
-                let mut fmu = Fmu::open_as(&c.source_path, &shown, limits)?;
+                let fmu = Fmu::open_as(&c.source_path, &shown, limits)?;
+                let mut fmu = reopen_for(&ssd.shown, fmu, &c.name, want, limits)?;
                 if load_binaries {
                     fmu.load_library()?;
                 }

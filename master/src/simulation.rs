@@ -17,9 +17,11 @@ use std::str::FromStr;
 use std::sync::Arc;
 
 use crate::archive::Limits;
+use crate::fmu::Interface;
 use crate::isolate::Isolated;
 use crate::load::{
-    self, ComponentInfo, InProcess, LoadError, Loaded, ParamOverride, UnitFactory, Validated,
+    self, ComponentInfo, InProcess, InterfaceChoice, LoadError, Loaded, ParamOverride, UnitFactory,
+    Validated,
 };
 use crate::rational::Rational;
 use crate::recorder::{MemoryRecorder, RecordError, Recorder, Signal, select_signals};
@@ -79,6 +81,20 @@ pub enum Error {
     /// A parameter text that is not `component.variable=value`.
     #[error(transparent)]
     ParamText(#[from] ParamTextError),
+    /// An `--interface` text that is not `component=scheduled-execution|co-simulation`.
+    #[error("--interface `{}`: {message}", crate::text::shorten(text))]
+    InterfaceText {
+        /// The text given.
+        text: String,
+        /// What is wrong.
+        message: String,
+    },
+    /// Interfaces were chosen for a system built without a file (its FMUs are open already).
+    #[error("{}: an interface is chosen when the system file is loaded", file.display())]
+    InterfacesWithoutFile {
+        /// The system.
+        file: PathBuf,
+    },
     /// Parameters by name were given for a system built without a file.
     #[error("{}: parameters by name need a system file (set `System` parameters directly)", file.display())]
     ParamsWithoutFile {
@@ -290,6 +306,8 @@ pub struct SimulationBuilder {
     record_none: bool,
     params: Vec<String>,
     overrides: Vec<ParamOverride>,
+    interface_texts: Vec<String>,
+    interfaces: Vec<InterfaceChoice>,
     isolate: bool,
     call_timeout: Option<std::time::Duration>,
     verbose: bool,
@@ -329,6 +347,8 @@ impl SimulationBuilder {
             record_none: false,
             params: Vec::new(),
             overrides: Vec::new(),
+            interface_texts: Vec::new(),
+            interfaces: Vec::new(),
             isolate: false,
             call_timeout: None,
             verbose: false,
@@ -428,6 +448,37 @@ impl SimulationBuilder {
         }
     }
 
+    /// Runs `component` with the FMI 3.0 interface `interface` (FMI 3.0 §4 Co-Simulation, §5
+    /// Scheduled Execution), for an FMU that offers both; `mrsim run --interface`.
+    pub fn interface(mut self, component: &str, interface: Interface) -> Self {
+        self.interfaces.push(InterfaceChoice {
+            component: component.to_string(),
+            interface,
+        });
+        self
+    }
+
+    /// [`Self::interface`] from the text `component=scheduled-execution|co-simulation`,
+    /// checked when the system is built.
+    pub fn interface_text(mut self, text: &str) -> Self {
+        self.interface_texts.push(text.to_string());
+        self
+    }
+
+    fn interfaces(&self) -> Result<Vec<InterfaceChoice>, Error> {
+        let mut all = self.interfaces.clone();
+        for t in &self.interface_texts {
+            all.push(t.parse().map_err(|message| Error::InterfaceText {
+                text: t.clone(),
+                message,
+            })?);
+        }
+        if !all.is_empty() && matches!(self.source, Source::Loaded(_)) {
+            return Err(Error::InterfacesWithoutFile { file: self.file() });
+        }
+        Ok(all)
+    }
+
     fn overrides(&self) -> Result<Vec<ParamOverride>, Error> {
         let mut all = self.overrides.clone();
         for p in &self.params {
@@ -457,6 +508,7 @@ impl SimulationBuilder {
         make: impl FnOnce(&System, &Schedule) -> Result<R, RecordError>,
     ) -> Result<Simulation<R>, Error> {
         let overrides = self.overrides()?;
+        let interfaces = self.interfaces()?;
         let file = self.file();
         let loaded = match self.source {
             Source::File(ref path) => {
@@ -471,7 +523,13 @@ impl SimulationBuilder {
                         verbose: self.verbose,
                     })
                 };
-                load::load_with(path, &overrides, &self.limits, factory.as_ref())?
+                load::load_with(
+                    path,
+                    &overrides,
+                    &interfaces,
+                    &self.limits,
+                    factory.as_ref(),
+                )?
             }
             Source::Loaded(loaded) => loaded,
         };
@@ -522,9 +580,10 @@ impl SimulationBuilder {
     /// checked): what `mrsim validate` and `mrsim info` show.
     pub fn check(self) -> Result<Checked, Error> {
         let overrides = self.overrides()?;
+        let interfaces = self.interfaces()?;
         let file = self.file();
         let validated = match self.source {
-            Source::File(ref path) => load::validate(path, &overrides)?,
+            Source::File(ref path) => load::validate_choosing(path, &overrides, &interfaces)?,
             Source::Loaded(loaded) => Validated {
                 system: loaded.system,
                 components: loaded.components,

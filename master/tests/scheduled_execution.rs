@@ -333,3 +333,159 @@ fn scheduled_execution_co_simulation_3_and_2_mix_in_one_system() {
     );
     assert!(n >= 78, "{n} columns compared");
 }
+
+/// fmus/systems/robotenis.ssd written into `dir` with every component from its FMI 3.0
+/// archive (`fmi3/<name>.fmu`, which offers Co-Simulation and, for the periodic FMUs,
+/// Scheduled Execution), as tests/tests/fmi3_systems.rs points them.
+fn robotenis3(dir: &Path) -> PathBuf {
+    let ssd = Path::new(env!("CARGO_MANIFEST_DIR")).join("../fmus/systems/robotenis.ssd");
+    let mut text = std::fs::read_to_string(ssd).expect("read robotenis.ssd");
+    for id in [
+        "delta_robot",
+        "ball",
+        "encoders",
+        "camera",
+        "visual_controller",
+        "trajectory_planner",
+        "joint_controller",
+    ] {
+        text = text.replace(
+            &format!("source=\"../../target/fmus/{id}.fmu\""),
+            &format!("source=\"{}\"", fmu_packaging::testing::fmu3(id).display()),
+        );
+    }
+    assert!(
+        !text.contains("../../target/fmus/"),
+        "every source replaced"
+    );
+    let out = dir.join("robotenis3.ssd");
+    std::fs::write(&out, text).expect("write the .ssd");
+    out
+}
+
+#[test]
+fn a_bad_interface_choice_is_one_line_and_exit_2() {
+    let dir = tempfile::tempdir().expect("temp dir");
+    robotenis3(dir.path());
+    let fmi2 = fmu_packaging::testing::system("robotenis");
+    let se = fmu_packaging::testing::system("robotenis_se");
+    let (fmi2, se) = (fmi2.to_string_lossy(), se.to_string_lossy());
+    let cases: [(&str, &str, &str, &[&str]); 7] = [
+        (
+            "run",
+            "robotenis3.ssd",
+            "robot=scheduled-execution",
+            &[
+                "--interface `robot=scheduled-execution`",
+                "no component `robot`",
+                "camera",
+            ],
+        ),
+        (
+            "validate",
+            &se,
+            "controller=co-simulation",
+            &[
+                "component `controller`",
+                "offers Scheduled Execution only, not Co-Simulation",
+            ],
+        ),
+        (
+            "info",
+            &fmi2,
+            "camera=scheduled-execution",
+            &["component `camera`", "FMI 2.0", "offers Co-Simulation only"],
+        ),
+        (
+            "run",
+            "robotenis3.ssd",
+            "delta=scheduled-execution",
+            &[
+                "component `delta`",
+                "offers Co-Simulation only, not Scheduled Execution",
+            ],
+        ),
+        (
+            "run",
+            "robotenis3.ssd",
+            "camera=realtime",
+            &[
+                "--interface `camera=realtime`",
+                "`realtime` is no interface",
+            ],
+        ),
+        (
+            "validate",
+            "robotenis3.ssd",
+            "camera",
+            &[
+                "--interface `camera`",
+                "expected component=scheduled-execution",
+            ],
+        ),
+        (
+            "run",
+            "robotenis3.ssd",
+            "=co-simulation",
+            &["empty component name"],
+        ),
+    ];
+    for (command, file, choice, parts) in cases {
+        let o = mrsim(
+            &[command, file, "--interface", choice, "--stop", "0.01"],
+            dir.path(),
+        );
+        let line = error_line(&o);
+        println!("{command} --interface {choice}: {line}");
+        assert_eq!(o.status.code(), Some(2), "{line}");
+        for p in parts {
+            assert!(line.contains(p), "`{p}` not in: {line}");
+        }
+    }
+    // Two different choices for one component.
+    let o = mrsim(
+        &[
+            "validate",
+            "robotenis3.ssd",
+            "--interface",
+            "camera=scheduled-execution",
+            "--interface",
+            "camera=co-simulation",
+        ],
+        dir.path(),
+    );
+    let line = error_line(&o);
+    assert_eq!(o.status.code(), Some(2), "{line}");
+    assert!(
+        line.contains("also chosen as scheduled-execution"),
+        "{line}"
+    );
+    assert!(!dir.path().join("results.csv").exists(), "nothing run");
+}
+
+#[test]
+fn the_builder_chooses_the_interface_per_component() {
+    use mrsim::fmu::Interface;
+    let dir = tempfile::tempdir().expect("temp dir");
+    let ssd = robotenis3(dir.path());
+    let checked = mrsim::Simulation::builder(&ssd)
+        .interface("encoders", Interface::ScheduledExecution)
+        .interface_text("camera=co-simulation")
+        .check()
+        .expect("check");
+    let scheduled: Vec<(&str, bool)> = checked
+        .validated
+        .components
+        .iter()
+        .filter_map(|c| Some((c.name.as_str(), c.fmu.model.fmi3.as_ref()?.scheduled)))
+        .collect();
+    for (name, se) in &scheduled {
+        assert_eq!(*se, *name == "encoders", "{name}: {scheduled:?}");
+    }
+    let e = mrsim::Simulation::builder(&ssd)
+        .interface("nobody", Interface::CoSimulation)
+        .check()
+        .expect_err("an unknown component");
+    assert_eq!(e.exit_code(), 2, "{e}");
+    assert!(e.to_string().contains("no component `nobody`"), "{e}");
+}

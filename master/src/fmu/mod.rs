@@ -55,6 +55,7 @@ use tempfile::TempDir;
 pub use binding::FmuUnit;
 pub use binding3::Fmi3Unit;
 pub use model_description::{ModelDescription, ModelDescriptionError};
+pub use model_description3::Interface;
 
 use crate::archive::{self, ArchiveError, Limits};
 use binding::Library;
@@ -179,6 +180,8 @@ pub struct Fmu {
     pub shown: PathBuf,
     /// Its model description.
     pub model: ModelDescription,
+    /// The FMI 3.0 interface it was read for, when chosen (`None`: the description's default).
+    pub interface: Option<Interface>,
     dir: Folder,
 }
 
@@ -219,17 +222,36 @@ impl Fmu {
 
     /// [`Fmu::open`], naming the FMU `shown` in messages about its contents.
     pub fn open_as(path: &Path, shown: &Path, limits: &Limits) -> Result<Self, FmuError> {
+        Self::open_for(path, shown, limits, None)
+    }
+
+    /// [`Fmu::open_as`], an FMI 3.0 FMU read for `interface` (`None`: its default).
+    pub fn open_for(
+        path: &Path,
+        shown: &Path,
+        limits: &Limits,
+        interface: Option<Interface>,
+    ) -> Result<Self, FmuError> {
         let dir = archive::extract(path, limits)?;
-        Self::from_folder(path, shown, Folder::Own(dir))
+        Self::from_folder(path, shown, Folder::Own(dir), interface)
     }
 
     /// [`Self::open`] of an FMU already extracted to `dir` (by the mrsim process that hosts
-    /// this one under `--isolate`); the folder is not removed here.
-    pub fn open_extracted(path: &Path, dir: &Path) -> Result<Self, FmuError> {
-        Self::from_folder(path, path, Folder::Shared(dir.to_path_buf()))
+    /// this one under `--isolate`), read for `interface`; the folder is not removed here.
+    pub fn open_extracted(
+        path: &Path,
+        dir: &Path,
+        interface: Option<Interface>,
+    ) -> Result<Self, FmuError> {
+        Self::from_folder(path, path, Folder::Shared(dir.to_path_buf()), interface)
     }
 
-    fn from_folder(path: &Path, shown: &Path, dir: Folder) -> Result<Self, FmuError> {
+    fn from_folder(
+        path: &Path,
+        shown: &Path,
+        dir: Folder,
+        interface: Option<Interface>,
+    ) -> Result<Self, FmuError> {
         let md_path = model_description::path_in(dir.path());
         if !md_path.is_file() {
             return Err(ModelDescriptionError::Invalid {
@@ -243,13 +265,14 @@ impl Fmu {
         let md_shown = shown.join("modelDescription.xml");
         let xml = crate::xml::read_xml_file(&md_path)
             .map_err(|e| ModelDescriptionError::from(e.rename_file(&md_shown)))?;
-        let model = ModelDescription::parse(&xml, &md_shown)?;
+        let model = ModelDescription::parse_as(&xml, &md_shown, interface)?;
         let fmu = Self {
             library: None,
             library3: None,
             path: path.to_path_buf(),
             shown: shown.to_path_buf(),
             model,
+            interface,
             dir,
         };
         fmu.binary_path()?;

@@ -203,6 +203,16 @@ impl ModelDescription {
 
     /// Parses the text of a modelDescription.xml (FMI 2.0 or 3.0); `file` names it in errors.
     pub fn parse(xml: &str, file: &Path) -> Result<Self, ModelDescriptionError> {
+        Self::parse_as(xml, file, None)
+    }
+
+    /// [`Self::parse`], an FMI 3.0 description read for the interface `interface` (`None`: its
+    /// default, [`super::model_description3::Fmi3Description::scheduled`]); FMI 2.0 ignores it.
+    pub fn parse_as(
+        xml: &str,
+        file: &Path,
+        interface: Option<super::model_description3::Interface>,
+    ) -> Result<Self, ModelDescriptionError> {
         if let Some(version) = fmi3_version(xml) {
             let count = xml.matches("valueReference=").count();
             if count > MAX_VARIABLES {
@@ -212,7 +222,7 @@ impl ModelDescription {
                 }
                 .into());
             }
-            return super::model_description3::parse(xml, file, version);
+            return super::model_description3::parse(xml, file, version, interface);
         }
         // Counted before parsing: the reader's memory and time grow with the variables.
         let count = xml.matches("<ScalarVariable").count();

@@ -187,10 +187,61 @@ pub struct Fmi3Description {
     pub has_event_mode: bool,
     /// CoSimulation canSerializeFMUState.
     pub can_serialize_fmu_state: bool,
-    /// The FMU offers Scheduled Execution only (no CoSimulation element): mrsim instantiates
-    /// it with fmi3InstantiateScheduledExecution and activates its model partitions (FMI 3.0
-    /// §5). An FMU that offers both is run as Co-Simulation.
+    /// mrsim runs the FMU as Scheduled Execution: it instantiates it with
+    /// fmi3InstantiateScheduledExecution and activates its model partitions (FMI 3.0 §5). By
+    /// default when it offers nothing else; an FMU that offers both runs as Co-Simulation
+    /// unless the component chooses Scheduled Execution ([`Interface`]).
     pub scheduled: bool,
+    /// The interfaces the description offers (FMI 3.0 §2.4.1: a CoSimulation and a
+    /// ScheduledExecution element), in that order.
+    pub offers: Vec<Interface>,
+}
+
+/// An FMI 3.0 interface mrsim runs (FMI 3.0 §4 Co-Simulation, §5 Scheduled Execution).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum Interface {
+    /// `co-simulation`.
+    CoSimulation,
+    /// `scheduled-execution`.
+    ScheduledExecution,
+}
+
+impl Interface {
+    /// The name `--interface` takes.
+    pub fn name(self) -> &'static str {
+        match self {
+            Interface::CoSimulation => "co-simulation",
+            Interface::ScheduledExecution => "scheduled-execution",
+        }
+    }
+
+    /// As the standard names it (`mrsim info`).
+    pub fn title(self) -> &'static str {
+        match self {
+            Interface::CoSimulation => "Co-Simulation",
+            Interface::ScheduledExecution => "Scheduled Execution",
+        }
+    }
+}
+
+impl std::fmt::Display for Interface {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(self.name())
+    }
+}
+
+impl std::str::FromStr for Interface {
+    type Err = String;
+
+    fn from_str(s: &str) -> Result<Self, String> {
+        match s.trim() {
+            "co-simulation" => Ok(Interface::CoSimulation),
+            "scheduled-execution" => Ok(Interface::ScheduledExecution),
+            o => Err(format!(
+                "`{o}` is no interface (co-simulation or scheduled-execution)"
+            )),
+        }
+    }
 }
 
 impl Fmi3Description {
@@ -528,11 +579,13 @@ impl Cx<'_> {
     }
 }
 
-/// Parses an FMI 3.0 modelDescription.xml (the caller checked fmiVersion 3.x).
+/// Parses an FMI 3.0 modelDescription.xml (the caller checked fmiVersion 3.x); `interface`
+/// chooses the one mrsim runs (`None`: Co-Simulation when offered, else Scheduled Execution).
 pub(crate) fn parse(
     xml: &str,
     file: &Path,
     fmi_version: String,
+    interface: Option<Interface>,
 ) -> Result<ModelDescription, ModelDescriptionError> {
     let raw: raw::Md = parse_xml_in_order(xml, file)?;
     let cx = Cx { file };
@@ -543,14 +596,33 @@ pub(crate) fn parse(
     let guid = raw
         .instantiation_token
         .ok_or_else(|| cx.err(root, "attribute instantiationToken is missing"))?;
-    // Co-Simulation when offered, else Scheduled Execution (FMI 3.0 §5).
-    let scheduled = raw.co_simulation.is_empty() && !raw.scheduled_execution.is_empty();
-    let Some(cs) = raw
-        .co_simulation
-        .into_iter()
-        .next()
-        .or_else(|| raw.scheduled_execution.into_iter().next())
-    else {
+    let mut offers = Vec::new();
+    if !raw.co_simulation.is_empty() {
+        offers.push(Interface::CoSimulation);
+    }
+    if !raw.scheduled_execution.is_empty() {
+        offers.push(Interface::ScheduledExecution);
+    }
+    // Co-Simulation when offered, else Scheduled Execution (FMI 3.0 §5), unless chosen.
+    let scheduled = match interface {
+        Some(i) if !offers.contains(&i) => {
+            return Err(cx.err(
+                root,
+                format!(
+                    "{} was chosen, but the FMU offers {}",
+                    i.title(),
+                    offered(&offers)
+                ),
+            ));
+        }
+        Some(i) => i == Interface::ScheduledExecution,
+        None => raw.co_simulation.is_empty() && !raw.scheduled_execution.is_empty(),
+    };
+    let chosen = match scheduled {
+        true => raw.scheduled_execution.into_iter().next(),
+        false => raw.co_simulation.into_iter().next(),
+    };
+    let Some(cs) = chosen else {
         let what = match raw.model_exchange.is_empty() {
             false => "a Model Exchange-only FMU (no CoSimulation element)",
             true => "no CoSimulation element",
@@ -1044,8 +1116,21 @@ pub(crate) fn parse(
             has_event_mode,
             can_serialize_fmu_state,
             scheduled,
+            offers,
         })),
     })
+}
+
+/// What `offers` holds, in words: `Co-Simulation and Scheduled Execution`, `no interface mrsim runs`.
+pub fn offered(offers: &[Interface]) -> String {
+    match offers {
+        [] => "no interface mrsim runs".into(),
+        _ => offers
+            .iter()
+            .map(|i| i.title())
+            .collect::<Vec<_>>()
+            .join(" and "),
+    }
 }
 
 /// `x[2]`, `R[1,3]`: 1-based indices of element `offset` in row-major order.
