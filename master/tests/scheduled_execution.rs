@@ -116,9 +116,14 @@ fn robotenis_se_reproduces_the_co_simulation_chain() {
 
 /// robot_controller.fmu with its modelDescription.xml changed by `edit`, in `dir`.
 fn edited_controller(dir: &Path, edit: impl Fn(&str) -> String) -> PathBuf {
-    let src = fmu_packaging::testing::fmu3("robot_controller");
+    edited_fmu3(dir, "robot_controller", edit)
+}
+
+/// `fmi3/<id>.fmu` with its modelDescription.xml changed by `edit`, in `dir`.
+fn edited_fmu3(dir: &Path, id: &str, edit: impl Fn(&str) -> String) -> PathBuf {
+    let src = fmu_packaging::testing::fmu3(id);
     let mut zin = zip::ZipArchive::new(std::fs::File::open(&src).expect("open")).expect("zip");
-    let out = dir.join("robot_controller.fmu");
+    let out = dir.join(format!("{id}.fmu"));
     let mut zout = zip::ZipWriter::new(std::fs::File::create(&out).expect("create"));
     for i in 0..zin.len() {
         let mut entry = zin.by_index(i).expect("entry");
@@ -363,6 +368,147 @@ fn robotenis3(dir: &Path) -> PathBuf {
     out
 }
 
+/// `mrsim run robotenis3.ssd --stop 3` with `extra` arguments, into `out`; its stderr.
+fn run_robotenis3(dir: &Path, out: &str, extra: &[&str]) -> String {
+    let mut args = vec!["run", "robotenis3.ssd", "--stop", "3", "--out", out];
+    args.extend_from_slice(extra);
+    let o = mrsim(&args, dir);
+    let err = String::from_utf8_lossy(&o.stderr).into_owned();
+    assert!(o.status.success(), "{args:?}: {err}");
+    err
+}
+
+/// The largest difference between two CSVs of the same columns and times, and where.
+fn largest_difference(a: &Path, b: &Path) -> (f64, String) {
+    let (header, x) = read_csv(a);
+    let (header_b, y) = read_csv(b);
+    assert_eq!(header, header_b, "the same columns");
+    assert_eq!(x["time"], y["time"], "the same sample times");
+    let mut worst = (0.0f64, String::from("(all equal)"));
+    for name in header.iter().filter(|n| *n != "time") {
+        for (i, (p, q)) in x[name].iter().zip(&y[name]).enumerate() {
+            let d = if p.is_nan() && q.is_nan() {
+                0.0
+            } else {
+                (p - q).abs()
+            };
+            let d = if d.is_nan() { f64::INFINITY } else { d };
+            if d > worst.0 {
+                worst = (
+                    d,
+                    format!("{name} at t = {} s (CS {p:e}, SE {q:e})", x["time"][i]),
+                );
+            }
+        }
+    }
+    worst
+}
+
+/// `--interface` for each of `components`, as Scheduled Execution.
+fn as_se(components: &[&str]) -> Vec<String> {
+    components
+        .iter()
+        .flat_map(|c| {
+            [
+                "--interface".to_string(),
+                format!("{c}=scheduled-execution"),
+            ]
+        })
+        .collect()
+}
+
+/// Every periodic FMU but the planner: the planner in Scheduled Execution closes a loop
+/// (next test).
+const SE_EXACT: [&str; 4] = [
+    "encoders",
+    "camera",
+    "visual_controller",
+    "joint_controller",
+];
+
+#[test]
+fn periodic_fmus_chosen_as_scheduled_execution_reproduce_co_simulation() {
+    let dir = tempfile::tempdir().expect("temp dir");
+    robotenis3(dir.path());
+    let se = as_se(&SE_EXACT);
+    let se: Vec<&str> = se.iter().map(String::as_str).collect();
+    for param in [None, Some("camera.period=1/60")] {
+        let p: Vec<&str> = param.map_or(vec![], |p| vec!["--param", p]);
+        run_robotenis3(dir.path(), "cs.csv", &p);
+        let mut args = p.clone();
+        args.extend_from_slice(&se);
+        run_robotenis3(dir.path(), "se.csv", &args);
+        let (d, at) = largest_difference(&dir.path().join("cs.csv"), &dir.path().join("se.csv"));
+        println!(
+            "robotenis (FMI 3.0 archives), {} as Scheduled Execution vs all Co-Simulation, 3 s \
+             every 1/2000 s{}: largest difference {d:e} ({at})",
+            SE_EXACT.join(", "),
+            param.map_or(String::new(), |p| format!(", --param {p}"))
+        );
+        assert!(d <= 1e-12, "SE differs from CS by {d:e}: {at}");
+    }
+    // The camera really runs as SE on the parameter's clock: frames every 1/60 s.
+    let o = mrsim(
+        &[
+            &["info", "robotenis3.ssd", "--param", "camera.period=1/60"][..],
+            &se,
+        ]
+        .concat(),
+        dir.path(),
+    );
+    let info = String::from_utf8_lossy(&o.stdout);
+    let camera = info
+        .lines()
+        .find(|l| l.trim_start().starts_with("camera:"))
+        .expect("camera in info");
+    assert!(camera.contains("period 1/60 s"), "{camera}");
+    assert!(
+        camera.contains("camera.fmu, FMI 3.0 Scheduled Execution)"),
+        "{camera}"
+    );
+    let planner = info
+        .lines()
+        .find(|l| l.trim_start().starts_with("planner:"))
+        .expect("planner in info");
+    assert!(
+        planner.contains("FMI 3.0 Co-Simulation, Event Mode)"),
+        "{planner}"
+    );
+}
+
+#[test]
+fn all_five_periodic_fmus_as_scheduled_execution_delay_the_planner_loop() {
+    let dir = tempfile::tempdir().expect("temp dir");
+    robotenis3(dir.path());
+    run_robotenis3(dir.path(), "cs.csv", &[]);
+    let five = as_se(&[
+        "encoders",
+        "camera",
+        "visual_controller",
+        "planner",
+        "joint_controller",
+    ]);
+    let five: Vec<&str> = five.iter().map(String::as_str).collect();
+    let err = run_robotenis3(dir.path(), "se.csv", &five);
+    // One activation computes the planner's p_ref and consumes p_f: the loop through the
+    // visual controller, resolved within the instant in Co-Simulation, is cut.
+    let warning = err
+        .lines()
+        .find(|l| l.contains("loop components visual_controller, planner"))
+        .unwrap_or_else(|| panic!("the loop warning: {err}"));
+    assert!(
+        warning.contains("cut at planner.p_ref[1] -> visual_controller.p_ref[1]"),
+        "{warning}"
+    );
+    let (d, at) = largest_difference(&dir.path().join("cs.csv"), &dir.path().join("se.csv"));
+    println!(
+        "robotenis (FMI 3.0 archives), all five periodic FMUs as Scheduled Execution vs \
+         Co-Simulation, 3 s: largest difference {d:e} ({at})"
+    );
+    // That connection now carries one camera period of delay, which shows.
+    assert!(d > 1e-6, "largest difference {d:e}");
+}
+
 #[test]
 fn a_bad_interface_choice_is_one_line_and_exit_2() {
     let dir = tempfile::tempdir().expect("temp dir");
@@ -488,4 +634,67 @@ fn the_builder_chooses_the_interface_per_component() {
         .expect_err("an unknown component");
     assert_eq!(e.exit_code(), 2, "{e}");
     assert!(e.to_string().contains("no component `nobody`"), "{e}");
+}
+
+#[test]
+fn a_fixed_clock_is_checked_against_the_fmu_in_scheduled_execution_too() {
+    let dir = tempfile::tempdir().expect("temp dir");
+    // The description says sigma_d (0.2) sets the clock; the FMU's clock follows `period`.
+    let fmu = edited_fmu3(dir.path(), "camera", |xml| {
+        xml.replace(
+            r#"<Interval parameter="period"/>"#,
+            r#"<Interval parameter="sigma_d"/>"#,
+        )
+    });
+    for interface in ["scheduled-execution", "co-simulation"] {
+        let o = mrsim(
+            &[
+                "run",
+                &fmu.to_string_lossy(),
+                "--interface",
+                &format!("camera={interface}"),
+                "--stop",
+                "0.5",
+                "--out",
+                "r.csv",
+            ],
+            dir.path(),
+        );
+        let line = error_line(&o);
+        println!("{interface}: {line}");
+        assert_eq!(o.status.code(), Some(1), "{line}");
+        for p in [
+            "clock `clock`",
+            "fmi3GetIntervalFraction gives 1/120 s",
+            "every 1/5 s from parameter `sigma_d`",
+        ] {
+            assert!(line.contains(p), "`{p}` not in: {line}");
+        }
+    }
+    // With --param the schedule follows the parameter's effective value, and so does the FMU.
+    let o = mrsim(
+        &[
+            "run",
+            &fmu3_path("camera"),
+            "--interface",
+            "camera=scheduled-execution",
+            "--param",
+            "camera.period=1/60",
+            "--stop",
+            "0.1",
+            "--out",
+            "ok.csv",
+        ],
+        dir.path(),
+    );
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let (_, cols) = read_csv(&dir.path().join("ok.csv"));
+    let t = &cols["time"];
+    assert_eq!(t[1] - t[0], 1.0 / 60.0, "recorded every 1/60 s: {t:?}");
+}
+
+fn fmu3_path(id: &str) -> String {
+    fmu_packaging::testing::fmu3(id)
+        .to_string_lossy()
+        .into_owned()
 }

@@ -1014,12 +1014,6 @@ pub(crate) fn parse(
                 "a shifted clock: mrsim's Scheduled Execution activates clocks from the start time",
             ));
         }
-        if let Some(c) = clocks.iter().find(|c| c.parameter.is_some()) {
-            return Err(cx.err(
-                format!("Clock {}", c.name),
-                "a fixed clock whose interval a parameter sets: mrsim's Scheduled Execution activates clocks of constant interval only",
-            ));
-        }
     }
     let elements_of = |vi: usize| {
         let n = variables[vi].len();
@@ -1061,7 +1055,12 @@ pub(crate) fn parse(
         // In Step Mode an output read after fmi3Set without fmi3DoStep is not defined (FMI 3.0
         // §4.2.1): without Event Mode, outputs are read before the inputs are set, as if they
         // depended on none.
-        let dependencies = if event_mode {
+        let dependencies = if scheduled {
+            // Scheduled Execution: one fmi3ActivateModelPartition both computes the outputs
+            // and updates the state from the inputs (FMI 3.0 §5.2.2), so every input is set
+            // before it: every output depends on every input, whatever ModelStructure says.
+            None
+        } else if event_mode {
             u.dependencies
                 .as_deref()
                 .map(|d| {
