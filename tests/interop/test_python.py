@@ -178,7 +178,8 @@ def test_the_gil_is_released_during_a_run(fmu_dir):
 
     def worker():
         t0 = time.perf_counter()
-        mr.simulate(fmu_dir / "robotenis.ssp", stop=3, signals=[])
+        # 20 s: long enough (over 1 s on a quiet machine) that the count below means something.
+        mr.simulate(fmu_dir / "robotenis.ssp", stop=20, signals=[])
         spans.append(time.perf_counter() - t0)
         done.set()
 
