@@ -557,6 +557,95 @@ pub fn read(path: &Path) -> Result<MemoryRecorder, String> {
     Ok(rec)
 }
 
+/// Cell `j` of a row; a short row's missing cells are empty.
+fn cell(r: &[String], j: usize) -> &str {
+    r.get(j).map_or("", String::as_str)
+}
+
+/// A table of text cells (a sweep's summary.csv) as Parquet bytes, one row group. Each column
+/// is typed from its cells: INT64 when every non-empty cell is an integer, DOUBLE when every
+/// one is a number, else UTF-8 (also when all are empty); empty cells are nulls (a failed
+/// variant has no metrics).
+pub fn table_bytes(header: &[String], rows: &[Vec<String>]) -> Result<Vec<u8>, String> {
+    enum Kind {
+        Int,
+        Real,
+        Text,
+    }
+    let kinds: Vec<Kind> = (0..header.len())
+        .map(|j| {
+            let mut cells = rows.iter().map(|r| cell(r, j)).filter(|c| !c.is_empty());
+            // A column with no value says nothing of its type: text (a sweep's `error`).
+            if cells.clone().next().is_none() {
+                Kind::Text
+            } else if cells.clone().all(|c| c.parse::<i64>().is_ok()) {
+                Kind::Int
+            } else if cells.all(|c| c.parse::<f64>().is_ok()) {
+                Kind::Real
+            } else {
+                Kind::Text
+            }
+        })
+        .collect();
+    let pq = |e: ParquetError| e.to_string();
+    let fields = header
+        .iter()
+        .zip(&kinds)
+        .map(|(name, kind)| {
+            let (physical, logical) = match kind {
+                Kind::Int => (Physical::INT64, None),
+                Kind::Real => (Physical::DOUBLE, None),
+                Kind::Text => (Physical::BYTE_ARRAY, Some(LogicalType::String)),
+            };
+            Type::primitive_type_builder(name, physical)
+                .with_repetition(Repetition::OPTIONAL)
+                .with_logical_type(logical)
+                .build()
+                .map(Arc::new)
+        })
+        .collect::<Result<Vec<_>, _>>()
+        .map_err(pq)?;
+    let schema = Arc::new(
+        Type::group_type_builder("summary")
+            .with_fields(fields)
+            .build()
+            .map_err(pq)?,
+    );
+    let props = WriterProperties::builder()
+        .set_created_by(format!("mrsim {}", env!("CARGO_PKG_VERSION")))
+        .build();
+    let mut writer = SerializedFileWriter::new(Vec::new(), schema, Arc::new(props)).map_err(pq)?;
+    let mut group = writer.next_row_group().map_err(pq)?;
+    let mut j = 0;
+    while let Some(mut col) = group.next_column().map_err(pq)? {
+        use parquet::column::writer::ColumnWriter as W;
+        let cells: Vec<&str> = rows.iter().map(|r| cell(r, j)).collect();
+        let levels: Vec<i16> = cells.iter().map(|c| i16::from(!c.is_empty())).collect();
+        let present = cells.iter().filter(|c| !c.is_empty());
+        // Parsed as the column's kind was found from these very cells.
+        match col.untyped() {
+            W::Int64ColumnWriter(w) => {
+                let v: Vec<i64> = present.map(|c| c.parse().unwrap_or_default()).collect();
+                w.write_batch(&v, Some(&levels), None)
+            }
+            W::DoubleColumnWriter(w) => {
+                let v: Vec<f64> = present.map(|c| c.parse().unwrap_or_default()).collect();
+                w.write_batch(&v, Some(&levels), None)
+            }
+            W::ByteArrayColumnWriter(w) => {
+                let v: Vec<ByteArray> = present.map(|c| ByteArray::from(*c)).collect();
+                w.write_batch(&v, Some(&levels), None)
+            }
+            _ => Err(ParquetError::General("column type mismatch".into())),
+        }
+        .map_err(pq)?;
+        col.close().map_err(pq)?;
+        j += 1;
+    }
+    group.close().map_err(pq)?;
+    writer.into_inner().map_err(pq)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -712,5 +801,47 @@ mod tests {
         );
         assert_eq!(columns[3]["type"], "String");
         assert_eq!(columns[3]["unit"], serde_json::Value::Null);
+    }
+
+    #[test]
+    fn a_sweep_table_is_typed_with_nulls_for_empty_cells() {
+        let header: Vec<String> = ["index", "gain", "rms", "status", "error", "note"]
+            .map(String::from)
+            .into();
+        let row = |c: [&str; 6]| c.map(String::from).to_vec();
+        let rows = vec![
+            row(["0", "0.5", "0.0031", "ok", "", ""]),
+            row(["1", "2", "", "failed", "exit 1: bad", ""]),
+        ];
+        let bytes = table_bytes(&header, &rows).unwrap();
+        use parquet::file::reader::{FileReader, SerializedFileReader};
+        use parquet::record::Field;
+        let dir = tempfile::tempdir().unwrap();
+        std::fs::write(dir.path().join("s.parquet"), bytes).unwrap();
+        let f =
+            SerializedFileReader::new(File::open(dir.path().join("s.parquet")).unwrap()).unwrap();
+        let types: Vec<Physical> = f
+            .metadata()
+            .file_metadata()
+            .schema_descr()
+            .columns()
+            .iter()
+            .map(|c| c.physical_type())
+            .collect();
+        use Physical::*;
+        assert_eq!(
+            types,
+            [INT64, DOUBLE, DOUBLE, BYTE_ARRAY, BYTE_ARRAY, BYTE_ARRAY]
+        );
+        let rows: Vec<_> = f.get_row_iter(None).unwrap().map(|r| r.unwrap()).collect();
+        let fields: Vec<Vec<Field>> = rows
+            .iter()
+            .map(|r| r.get_column_iter().map(|(_, v)| v.clone()).collect())
+            .collect();
+        assert_eq!(fields[0][2], Field::Double(0.0031));
+        assert_eq!(fields[1][2], Field::Null);
+        assert_eq!(fields[1][1], Field::Double(2.0));
+        assert_eq!(fields[1][4], Field::Str("exit 1: bad".into()));
+        assert_eq!(fields[0][4], Field::Null);
     }
 }

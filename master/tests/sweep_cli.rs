@@ -170,6 +170,8 @@ fn a_local_sweep_with_two_jobs_records_failures_and_equals_the_collected_tasks()
         table.as_bytes(),
         "collected tasks = local run, byte for byte"
     );
+    let parquet = |dir: &str| std::fs::read(d.join(dir).join("summary.parquet")).unwrap();
+    assert_eq!(parquet("tasks"), parquet("local"), "summary.parquet too");
 
     // A task that never ran: its row is `missing` and collect says which (exit 1).
     std::fs::remove_file(d.join("tasks/parts/4.csv")).unwrap();

@@ -549,9 +549,27 @@ pub fn collect(out: &Path) -> Result<Collected, SweepError> {
     })
 }
 
-/// Writes the summary table (one place, so a Parquet writer can be added beside the CSV).
+/// Writes the summary table: summary.csv, and the same table typed as summary.parquet.
 fn write_table(out: &Path, csv: &str) -> Result<(), SweepError> {
-    write_atomic(&out.join("summary.csv"), csv.as_bytes())
+    write_atomic(&out.join("summary.csv"), csv.as_bytes())?;
+    let path = out.join("summary.parquet");
+    let mut reader = csv::ReaderBuilder::new().from_reader(csv.as_bytes());
+    let cells = |r: csv::StringRecord| r.iter().map(str::to_string).collect::<Vec<_>>();
+    let parsed = reader.headers().cloned().and_then(|h| {
+        let rows = reader
+            .records()
+            .map(|r| r.map(cells))
+            .collect::<Result<Vec<_>, _>>()?;
+        Ok((cells(h), rows))
+    });
+    let bytes = parsed
+        .map_err(|e| e.to_string())
+        .and_then(|(header, rows)| crate::parquet_file::table_bytes(&header, &rows))
+        .map_err(|e| SweepError {
+            code: 1,
+            message: format!("`{}`: cannot write the table: {e}", path.display()),
+        })?;
+    write_atomic(&path, &bytes)
 }
 
 /// `mrsim sweep plan PLAN --slurm`: an sbatch script of a job array whose task `i` runs
