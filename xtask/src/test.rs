@@ -41,11 +41,12 @@ pub fn run(ctx: &Ctx) -> Result<()> {
         phase("venv", &mut || setup::venv(ctx).map(|p| python = p))?;
         phase("wheel", &mut || python::wheel(ctx, &python).map(drop))?;
         phase("browser", &mut || setup::chromium().map(|b| browser = b))?;
+        // -rs: each skipped test prints its reason (OMSimulator cannot be had here).
         phase("pytest", &mut || {
             exec(
                 with_env(
                     ctx,
-                    Command::new(&python).args(["-m", "pytest", "tests/interop", "-q"]),
+                    Command::new(&python).args(["-m", "pytest", "tests/interop", "-q", "-rs"]),
                 )
                 .env("CHROMIUM", &browser),
             )
