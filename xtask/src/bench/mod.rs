@@ -65,16 +65,8 @@ pub const DAG_INPUTS: usize = 10;
 /// `cargo xtask bench --recording`: part (f) alone (robotenis 1 min and 1 h), on the FMUs already in
 /// target/fmus (`cargo xtask fmus`).
 pub fn run_recording(ctx: &Ctx) -> Result<()> {
-    exec(
-        Command::new(&ctx.cargo)
-            .args(["build", "--release", "-p", "mrsim", "--bin", "mrsim"])
-            .args(["--example", "bench_inprocess"])
-            .current_dir(&ctx.root),
-    )
-    .context("building mrsim (release) failed")?;
-    let dir = ctx.target().join("bench");
-    fs::create_dir_all(dir.join("out"))
-        .with_context(|| format!("cannot create {}", ctx.show(&dir)))?;
+    build_mrsim(ctx)?;
+    let dir = bench_dir(ctx)?;
     let release = ctx.target().join("release");
     let tools = Tools {
         mrsim: release.join("mrsim"),
@@ -94,6 +86,25 @@ pub fn run_recording(ctx: &Ctx) -> Result<()> {
     let path = tools.dir.join("recording.md");
     fs::write(&path, &md).with_context(|| format!("cannot write {}", ctx.show(&path)))?;
     Ok(())
+}
+
+/// The release mrsim and its in-process bench example.
+fn build_mrsim(ctx: &Ctx) -> Result<()> {
+    exec(
+        Command::new(&ctx.cargo)
+            .args(["build", "--release", "-p", "mrsim", "--bin", "mrsim"])
+            .args(["--example", "bench_inprocess"])
+            .current_dir(&ctx.root),
+    )
+    .context("building mrsim (release) failed")
+}
+
+/// target/bench, with its `out` folder for the runs' results files.
+fn bench_dir(ctx: &Ctx) -> Result<PathBuf> {
+    let dir = ctx.target().join("bench");
+    fs::create_dir_all(dir.join("out"))
+        .with_context(|| format!("cannot create {}", ctx.show(&dir)))?;
+    Ok(dir)
 }
 
 /// What the runs need: the binaries, python, the generated files.
@@ -119,13 +130,7 @@ pub fn run(ctx: &Ctx, quick: bool, sweep_only: bool) -> Result<()> {
     if let Err(e) = &packaged {
         eprintln!("bench: warning: `cargo xtask fmus` failed, robotenis is skipped: {e}");
     }
-    exec(
-        Command::new(&ctx.cargo)
-            .args(["build", "--release", "-p", "mrsim", "--bin", "mrsim"])
-            .args(["--example", "bench_inprocess"])
-            .current_dir(&ctx.root),
-    )
-    .context("building mrsim (release) failed")?;
+    build_mrsim(ctx)?;
     exec(
         Command::new(&ctx.cargo)
             .args(["build", "--release", "-p", "models"])
@@ -134,9 +139,7 @@ pub fn run(ctx: &Ctx, quick: bool, sweep_only: bool) -> Result<()> {
     )
     .context("building the monolithic loop (release) failed")?;
 
-    let dir = ctx.target().join("bench");
-    fs::create_dir_all(dir.join("out"))
-        .with_context(|| format!("cannot create {}", ctx.show(&dir)))?;
+    let dir = bench_dir(ctx)?;
     let release = ctx.target().join("release");
     let peers_py = dir.join("peers.py");
     fs::write(&peers_py, include_str!("peers.py"))
